@@ -15,3 +15,6 @@ foreach(part vehicle environment link guidance ground)
 endforeach()
 add_executable(skyfed main.cpp)
 target_link_libraries(skyfed PRIVATE skyfed_orchestrator)
+# `skyfed report` runs this script (overridable at run time by env SKYFED_REPORT_SCRIPT).
+target_compile_definitions(skyfed PRIVATE
+  SKYFED_REPORT_SCRIPT="${SKYFED_SOURCE_DIR}/tools/report/skyfed_report.py")

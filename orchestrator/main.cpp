@@ -1,8 +1,10 @@
-// The `skyfed` command: run, orchestrate, validate, control (DESIGN.md "Runs").
+// The `skyfed` command: run, orchestrate, validate, control, report (DESIGN.md "Runs").
 #include <CLI/CLI.hpp>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -177,6 +179,49 @@ int control_command(const std::string& command, const std::vector<std::string>& 
   return 1;
 }
 
+#ifndef SKYFED_REPORT_SCRIPT
+#define SKYFED_REPORT_SCRIPT "tools/report/skyfed_report.py"
+#endif
+
+// `skyfed report RUN_DIR [--out DIR]`: runs the report generator (docs/report.md) with Debian's
+// python3; the script is SKYFED_REPORT_SCRIPT from the environment, else the source tree's.
+int report_command(const std::string& run_dir, const std::string& out) {
+  if (!fs::is_directory(run_dir)) {
+    std::cerr << "skyfed report: " << run_dir << ": no such run directory\n";
+    return core::kExitBadInput;
+  }
+  if (!fs::is_regular_file(fs::path(run_dir) / "run.sqlite")) {
+    std::cerr << "skyfed report: " << run_dir << ": no run.sqlite (not a run directory)\n";
+    return core::kExitBadInput;
+  }
+  const char* env = std::getenv("SKYFED_REPORT_SCRIPT");
+  const std::string script = env && *env ? env : SKYFED_REPORT_SCRIPT;
+  if (!fs::is_regular_file(script)) {
+    std::cerr << "skyfed report: report script " << script
+              << " not found (set SKYFED_REPORT_SCRIPT)\n";
+    return 1;
+  }
+  std::vector<std::string> args{"/usr/bin/python3", script, run_dir};
+  if (!out.empty()) args.insert(args.end(), {"--out", out});
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    std::perror("skyfed report: fork");
+    return 1;
+  }
+  if (pid == 0) {
+    ::execv(argv[0], argv.data());
+    std::perror("skyfed report: /usr/bin/python3");
+    std::_Exit(127);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,6 +264,11 @@ int main(int argc, char** argv) {
   control->add_option("--profile", profile, "DDS profile");
   control->add_option("--target", target, "federate the command is for (silence: link)");
 
+  std::string run_dir, report_out;
+  auto* report = app.add_subcommand("report", "HTML report and PNG plots of a run directory");
+  report->add_option("run_dir", run_dir, "run directory (skyfed run ... --out DIR)")->required();
+  report->add_option("--out", report_out, "output directory (default RUN_DIR/report)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -244,6 +294,7 @@ int main(int argc, char** argv) {
                          quiet, "", {});
     if (*orch) return run_command(scenario, out_dir, false, false, 0, 0, quiet, iface, peers);
     if (*control) return control_command(command, control_args, domain, profile, target);
+    if (*report) return report_command(run_dir, report_out);
   } catch (const core::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return core::kExitBadInput;
