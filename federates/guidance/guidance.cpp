@@ -37,6 +37,7 @@ void Guidance::reset(core::SimTimeNs t_ns) {
   last_counter_ = 0;
   speed_override_mps_ = 0.0;
   altitude_demand_m_ = 0.0;
+  altitude_trim_m_ = 0.0;
   heading_demand_rad_ = 0.0;
   target_ne_.setZero();
   demand_ = Demand{};
@@ -440,9 +441,19 @@ void Guidance::compute_demand(const NavSolution& nav, double dt_s) {
   altitude_demand_m_ = std::clamp(rate_limit(altitude_demand_m_, altitude_target,
                                              lim.climb_rate_mps, lim.descent_rate_mps, dt_s),
                                   lim.min_altitude_m, lim.max_altitude_m);
+  // Altitude trim (integral action): airborne only, and only once the profile has arrived (a
+  // ramp's tracking lag is not a steady error); frozen on the ground, bounded (anti-windup).
+  const bool airborne_loop = kind != Kind::level;
+  const double target_clamped = std::clamp(altitude_target, lim.min_altitude_m, lim.max_altitude_m);
+  if (airborne_loop && std::abs(altitude_demand_m_ - target_clamped) < 1e-9) {
+    const Gains& g = config_.gains;
+    altitude_trim_m_ = std::clamp(
+        altitude_trim_m_ + g.altitude_integral_gain_ps * (altitude_demand_m_ - nav.altitude_m) * dt_s,
+        -g.altitude_trim_limit_m, g.altitude_trim_limit_m);
+  }
   heading_demand_rad_ =
       heading_rate_limit(heading_demand_rad_, heading_target, lim.heading_rate_rps, dt_s);
-  demand_ = {roll, pitch, heading_demand_rad_, altitude_demand_m_};
+  demand_ = {roll, pitch, heading_demand_rad_, altitude_demand_m_ + altitude_trim_m_};
 }
 
 Demand Guidance::update(core::SimTimeNs t_ns, const NavSolution& nav) {

@@ -83,7 +83,8 @@ class Guidance {
   bool has_counter_ = false;
   std::uint32_t last_counter_ = 0;
   double speed_override_mps_ = 0.0;  // 0: none
-  double altitude_demand_m_ = 0.0;
+  double altitude_demand_m_ = 0.0;  // the altitude profile (rate limited, within limits)
+  double altitude_trim_m_ = 0.0;    // integral trim added to it (Gains::altitude_integral_*)
   double heading_demand_rad_ = 0.0;
   Eigen::Vector2d target_ne_ = Eigen::Vector2d::Zero();
   Demand demand_;

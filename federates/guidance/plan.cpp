@@ -250,7 +250,8 @@ Limits parse_limits(const ConfigNode& node) {
 Gains parse_gains(const ConfigNode& node) {
   node.allow_only({"position_gain_ps", "cross_track_gain_ps", "velocity_gain_ps",
                    "velocity_integral_gain_ps2", "integral_limit_mps2", "decel_mps2",
-                   "turn_accel_mps2", "altitude_tolerance_m", "touchdown_height_m"});
+                   "turn_accel_mps2", "altitude_tolerance_m", "touchdown_height_m",
+                   "altitude_integral_gain_ps", "altitude_trim_limit_m"});
   Gains g;
   g.position_gain_ps = node.get_double("position_gain_ps", g.position_gain_ps, 0.0, 10.0);
   g.cross_track_gain_ps = node.get_double("cross_track_gain_ps", g.cross_track_gain_ps, 0.0, 10.0);
@@ -263,6 +264,10 @@ Gains parse_gains(const ConfigNode& node) {
   g.altitude_tolerance_m =
       node.get_double("altitude_tolerance_m", g.altitude_tolerance_m, 0.01, 100.0);
   g.touchdown_height_m = node.get_double("touchdown_height_m", g.touchdown_height_m, 0.0, 100.0);
+  g.altitude_integral_gain_ps =
+      node.get_double("altitude_integral_gain_ps", g.altitude_integral_gain_ps, 0.0, 10.0);
+  g.altitude_trim_limit_m =
+      node.get_double("altitude_trim_limit_m", g.altitude_trim_limit_m, 0.0, 20.0);
   return g;
 }
 

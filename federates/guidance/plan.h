@@ -36,6 +36,12 @@ struct Gains {
   double turn_accel_mps2 = 0.5;       // [m/s^2] lateral acceleration planned for fly-by turns
   double altitude_tolerance_m = 1.0;  // [m] take-off complete within this of the target
   double touchdown_height_m = 0.3;    // [m] landed below ground + this
+  // Altitude trim: the demand sent to the FCS is the altitude profile plus k_hi * integral of
+  // (profile - sensed altitude), integrated only while the profile is not ramping and bounded
+  // by +-altitude_trim_limit_m (anti-windup). It removes the steady error of the SPRITE altitude
+  // loop (thesis §3.9, ~1 m). 0 disables it.
+  double altitude_integral_gain_ps = 0.1;  // [1/s] k_hi
+  double altitude_trim_limit_m = 3.0;      // [m] bound of the trim
 };
 
 enum class LostLinkThen : std::uint8_t { return_home, land, hold };

@@ -2,7 +2,7 @@
 # closed loop against the point-mass stand-in (and SPRITE when its targets exist).
 add_executable(test_guidance
   test_geometry.cpp test_plan.cpp test_outer_loop.cpp test_modes.cpp test_lost_link.cpp
-  test_closed_loop.cpp)
+  test_closed_loop.cpp test_altitude_trim.cpp)
 target_link_libraries(test_guidance PRIVATE skyfed_guidance_model GTest::gtest_main)
 target_compile_definitions(test_guidance PRIVATE
   SKYFED_PLANS_DIR="${SKYFED_SOURCE_DIR}/deploy/plans")

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <vector>
 
 #include "guidance/tools/sprite_loop.h"
 #include "helpers.h"
@@ -85,6 +87,8 @@ TEST(GuidanceClosedLoopSprite, SquareAt10mpsIn5mpsWindBoundsCrossTrack) {
   // The 6 deg demand limit keeps SPRITE's attitude (oscillatory loops, thesis §3.9: measured
   // peaks 11.5 deg) below 14 deg; a 15 deg pitch step alone makes this SPRITE diverge.
   EXPECT_LT(f.max_abs_attitude_rad, 14.0 * kDegToRad);
+  std::printf("square: max |xte| %.2f m, max truth tilt %.1f deg\n", f.max_abs_xte_m,
+              f.max_abs_attitude_rad / kDegToRad);
 }
 
 TEST(GuidanceClosedLoopSprite, StationKeepingIn5mpsWindStepStaysWithinRadius) {
@@ -102,6 +106,8 @@ TEST(GuidanceClosedLoopSprite, StationKeepingIn5mpsWindStepStaysWithinRadius) {
   EXPECT_LT(f.max_radius_m, 7.0);
   // ... and back within 0.5 m of the point after 60 s (measured 0.32 m).
   EXPECT_LT(f.max_radius_late_m, 0.5);
+  std::printf("station: max radius %.2f m, after 60 s %.2f m\n", f.max_radius_m,
+              f.max_radius_late_m);
 }
 
 TEST(GuidanceClosedLoopSprite, LostLinkTimelineIsExactWithSprite) {
@@ -143,4 +149,44 @@ TEST(GuidanceClosedLoopSprite, LostLinkTimelineIsExactWithSprite) {
   // The hold phase brakes SPRITE from its ~5 m/s cruise (measured slower after 3 s).
   EXPECT_GT(speed_at_entry_mps, 3.0);
   EXPECT_LT(speed_at_return_mps, speed_at_entry_mps);
+}
+
+TEST(GuidanceClosedLoopSprite, TakeoffWaypointsReturnHomeAndLandEndsLandedNearHome) {
+  // The default mission's shape (issue 9): climb to 30 m, three fly-over waypoints at 10 m/s in
+  // a 5 m/s wind, return home at 30 m and land. SPRITE starts hovering at 10 m (sprite.yaml);
+  // the ground is at 0 m (no ground contact model: `landed` is the guidance's touchdown rule,
+  // sensed altitude <= 0.3 m). Without the altitude trim the SPRITE altitude loop's ~1 m steady
+  // error (thesis §3.9) kept it in `land` just above 0.3 m (guidance.md "Tuning").
+  Guidance g(test::config_from(
+      "mission:\n"
+      "  home: {north_m: 0, east_m: 0, ground_altitude_m: 0, return_altitude_m: 30}\n"
+      "  takeoff: {altitude_m: 30, at: 0s}\n"
+      "  speed_mps: 10\n"
+      "  turn: fly_over\n"
+      "  waypoints:\n"
+      "    - {north_m: 200, east_m: 0}\n"
+      "    - {north_m: 200, east_m: 60}\n"
+      "    - {north_m: 0, east_m: 60}\n"
+      "  finish: return_home\n"
+      "  at_home: land\n",
+      "lost_link: {enabled: false}"));
+  test::SpriteLoop sprite(SKYFED_SPRITE_FILE, "", {5.0, 0.0, 0.0});
+  core::SimTimeNs landed = -1;
+  std::vector<Mode> modes;
+  for (core::SimTimeNs t = 0; t <= 250 * kS && landed < 0; t += test::kStepNs) {
+    const NavSolution nav = sprite.nav();
+    const Demand d = g.update(t, nav);
+    if (modes.empty() || modes.back() != g.status().mode) modes.push_back(g.status().mode);
+    if (g.status().mode == Mode::landed) landed = t;
+    sprite.advance(d, t + test::kStepNs);
+  }
+  EXPECT_EQ(modes, (std::vector<Mode>{Mode::takeoff, Mode::waypoint, Mode::return_home,
+                                      Mode::land, Mode::landed}));
+  ASSERT_GT(landed, 0) << "not landed in 250 s";
+  // Within the 3 m home acceptance radius (station keeping on the entry point while descending).
+  const double miss_m = sprite.truth().position_ned_m.head<2>().norm();
+  EXPECT_LT(miss_m, 3.0);
+  EXPECT_LT(std::abs(-sprite.truth().position_ned_m.z()), 0.5);
+  std::printf("landed at %.2f s, %.2f m from home, truth altitude %.2f m\n",
+              core::to_seconds(landed), miss_m, -sprite.truth().position_ned_m.z());
 }
