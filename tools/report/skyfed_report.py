@@ -23,6 +23,18 @@ L_TRUTH = "truth (VehicleState)"
 L_NAV = "onboard sensed (NavSolution)"
 L_GROUND = "ground received (telemetry)"
 
+# Fields read per topic in one pass (federates/recorder/sample_json.cpp names them).
+_V3 = lambda name: tuple("$.%s[%d]" % (name, i) for i in range(3))
+TOPIC_FIELDS = {
+    "VehicleState": _V3("position_ned_m") + _V3("velocity_ned_mps") + _V3("attitude_rad") + (
+        "$.altitude_m", "$.airspeed_mps"),
+    "NavSolution": _V3("position_ned_m") + _V3("velocity_ned_mps") + _V3("attitude_rad") + (
+        "$.altitude_m",),
+    "LinkStats": ("$.offered_bytes", "$.delivered_bytes", "$.rate_bps", "$.queued_bytes",
+                  "$.dropped_queue_frames", "$.dropped_loss_frames", "$.dropped_silence_frames",
+                  "$.dropped_los_frames", "$.offered_frames", "$.delivered_frames"),
+}
+
 
 class RunData:
     """Read-only access to a run directory: run.sqlite, summary.json, bundle, ground.sqlite."""
@@ -49,28 +61,51 @@ class RunData:
             "'GuidanceStatus','GuidanceDemand') ORDER BY key")]
         self.vehicle = keys[0] if keys else None
         self.other_vehicles = keys[1:]
+        self._cache = {}
 
     def has(self, topic):
         return self.topics.get(topic, 0) > 0
 
-    def series(self, topic, fields, where="", params=(), key=None):
-        """Rows (t_s, field values...) of `topic`, ordered by valid time, decimated in SQL to at
-        most MAX_POINTS rows. `fields` are json paths ('$.altitude_m', '$.position_ned_m[0]')."""
-        key = self.vehicle if key is None else key
-        cond = "topic=?" + (" AND key=?" if key else "") + (" AND " + where if where else "")
-        args = (topic,) + ((key,) if key else ()) + tuple(params)
-        n = self.db.execute("SELECT COUNT(*) FROM samples WHERE " + cond, args).fetchone()[0]
-        every = max(1, math.ceil(n / MAX_POINTS))
+    def series(self, topic, fields, where="", params=()):
+        """Rows (t_s, field values...) of `topic` for the report's vehicle, ordered by valid
+        time, decimated in SQL to about MAX_POINTS rows (the first sample of each time bucket,
+        and the last sample). `fields` are json paths ('$.altitude_m', '$.position_ned_m[0]').
+        Topics in TOPIC_FIELDS are read once with all their fields and then projected."""
+        wanted = TOPIC_FIELDS.get(topic, ())
+        if not all(f in wanted for f in fields):
+            wanted = tuple(fields)
+        cache_key = (topic, where, tuple(params), wanted)
+        if cache_key not in self._cache:
+            self._cache[cache_key] = self._read(topic, wanted, where, params)
+        rows = self._cache[cache_key]
+        idx = [wanted.index(f) + 1 for f in fields]
+        return [(r[0],) + tuple(r[i] for i in idx) for r in rows]
+
+    def _read(self, topic, fields, where, params):
+        cond = "topic=?" + (" AND key=?" if self.vehicle else "") + (
+            " AND " + where if where else "")
+        args = (topic,) + ((self.vehicle,) if self.vehicle else ()) + tuple(params)
+        n, t0, t1, last_id = self.db.execute(
+            "SELECT COUNT(*), MIN(valid_ns), MAX(valid_ns), MAX(id) FROM samples WHERE " + cond,
+            args).fetchone()
+        if not n:
+            return []
+        bucket_ns = max(1, (t1 - t0) // MAX_POINTS + 1) if n > MAX_POINTS else 1
         cols = ", ".join("json_extract(json, '%s')" % f for f in fields)
-        sql = ("SELECT valid_ns, %s FROM (SELECT valid_ns, json, ROW_NUMBER() OVER "
-               "(ORDER BY valid_ns, id) AS rn FROM samples WHERE %s) WHERE (rn - 1) %% ? = 0 "
-               "OR rn = ? ORDER BY valid_ns" % (cols, cond))
-        rows = self.db.execute(sql, args + (every, n)).fetchall()
+        sql = ("SELECT valid_ns, %s FROM samples WHERE id IN (SELECT MIN(id) FROM samples "
+               "WHERE %s GROUP BY valid_ns / ?) OR id = ? ORDER BY valid_ns, id" % (cols, cond))
+        rows = self.db.execute(sql, args + (bucket_ns, last_id)).fetchall()
         return [(r[0] / 1e9,) + tuple(r[1:]) for r in rows]
 
     def transitions(self, topic, field, where="", params=()):
         """(t_s, value) at the first sample and at every change of `field` (exact, no
         decimation), plus the time of the last sample."""
+        cache_key = ("transitions", topic, field, where, tuple(params))
+        if cache_key not in self._cache:
+            self._cache[cache_key] = self._transitions(topic, field, where, params)
+        return self._cache[cache_key]
+
+    def _transitions(self, topic, field, where, params):
         cond = "topic=?" + (" AND key=?" if self.vehicle else "") + (
             " AND " + where if where else "")
         args = (topic,) + ((self.vehicle,) if self.vehicle else ()) + tuple(params)
@@ -342,9 +377,10 @@ class Report:
                     f.get("samples_published", ""), f.get("steps", ""),
                     "yes" if f.get("ok") else "no", html.escape(str(f.get("error", "")))))
         cls = "ok" if outcome == "finished" else "bad"
-        body = ('<p class="outcome %s">%s</p><table class="kv">%s</table>'
-                '<h3>Federates</h3><table><tr><th>federate</th><th>digest</th><th>samples '
-                'published</th><th>steps</th><th>ok</th><th>error</th></tr>%s</table>' % (
+        body = ('<p class="outcome %s">%s</p><div class="row"><div><table class="kv">%s'
+                '</table></div><div><h3>Federates</h3><table><tr><th>federate</th><th>digest'
+                '</th><th>samples published</th><th>steps</th><th>ok</th><th>error</th></tr>%s'
+                '</table></div></div>' % (
                     cls, html.escape(outcome), "".join(rows), "".join(fed_rows)))
         topics = ", ".join("%s (%d)" % (t, n) for t, n in sorted(r.topics.items()))
         body += '<p class="small">Recorded topics: %s.</p>' % html.escape(topics or "none")
@@ -778,8 +814,11 @@ class Report:
             "<tr><td>%s</td><td>%d</td><td>%d</td><td>%.3f</td><td>%.3f</td><td>%.3f</td></tr>"
             % (html.escape(label(a)), n, s or 0, lo / 1e9, mean / 1e9, hi / 1e9)
             for a, n, s, lo, mean, hi in stats)
+        max_age = max(ages) if ages else 0.0
         self.section("staleness", "Telemetry staleness at the ground", self.save(
-            fig, "staleness") + '<table class="narrow"><tr><th>packet</th><th>received</th><th>'
+            fig, "staleness") + '<p>Largest age of the newest %s at the ground: '
+            '<b data-max-age-s="%.6f">%.3f s</b>.</p>' % (html.escape(label(nav_apid)), max_age,
+                                                           max_age) + '<table class="narrow"><tr><th>packet</th><th>received</th><th>'
             'played back</th><th>min delay [s]</th><th>mean delay [s]</th><th>max delay [s]</th>'
             '</tr>%s</table>' % rows_html)
 
@@ -862,6 +901,7 @@ td,th{border:1px solid #ccc;padding:2px 6px;text-align:left;vertical-align:top}
 table.kv th{background:#f4f4f4}.small{font-size:.85em;color:#555}
 .note{color:#8a6d00;background:#fff8e1;padding:.4em;border-left:3px solid #e0b000}
 .outcome{font-size:1.2em;font-weight:bold}.outcome.ok{color:#1a7f37}.outcome.bad{color:#b00020}
+.row{display:flex;gap:2em;flex-wrap:wrap;align-items:flex-start}.row h3{margin-top:0}
 tr.alarm td{background:#fde2e2}tr.warning td{background:#fff4d6}
 </style></head><body>
 <h1>%s</h1>
@@ -899,13 +939,15 @@ def main(argv):
               "run has no recorder)" % args.run_dir, file=sys.stderr)
         return EXIT_BAD_INPUT
     out = os.path.abspath(args.out) if args.out else os.path.join(run_dir, "report")
-    os.makedirs(out, exist_ok=True)
     t0 = time.monotonic()
     try:
         run = RunData(run_dir)
     except sqlite3.DatabaseError as e:
-        print("skyfed report: %s/run.sqlite: %s" % (args.run_dir, e), file=sys.stderr)
+        print("skyfed report: %s: %s" % (e.__class__.__name__, e), file=sys.stderr)
+        print("skyfed report: %s/run.sqlite or ground.sqlite is not a readable run database"
+              % args.run_dir, file=sys.stderr)
         return EXIT_BAD_INPUT
+    os.makedirs(out, exist_ok=True)
     rep = Report(run, out)
     for name in SECTIONS:
         getattr(rep, name)()
