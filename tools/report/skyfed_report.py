@@ -24,7 +24,10 @@ L_NAV = "onboard sensed (NavSolution)"
 L_GROUND = "ground received (telemetry)"
 
 # Fields read per topic in one pass (federates/recorder/sample_json.cpp names them).
-_V3 = lambda name: tuple("$.%s[%d]" % (name, i) for i in range(3))
+def _V3(name):
+    return tuple("$.%s[%d]" % (name, i) for i in range(3))
+
+
 TOPIC_FIELDS = {
     "VehicleState": _V3("position_ned_m") + _V3("velocity_ned_mps") + _V3("attitude_rad") + (
         "$.altitude_m", "$.airspeed_mps"),
@@ -651,6 +654,8 @@ class Report:
         axes[1].plot(col(wp, 0), col(wp, 1), drawstyle="steps-post", color="tab:green",
                      label="active waypoint index (-1: none)")
         axes[1].set_ylabel("waypoint [-]")
+        from matplotlib.ticker import MaxNLocator
+        axes[1].yaxis.set_major_locator(MaxNLocator(integer=True))
         ax2 = axes[1].twinx()
         ax2.plot(col(wp, 0), col(wp, 2), color="tab:purple", lw=0.8, label="cross track [m]")
         ax2.set_ylabel("cross track [m]")
