@@ -66,8 +66,10 @@ telemetry:
       fields:
         - {property: fcs/roll/servo_v, type: i16, unit: V, scale: 1.0e-3}
         - {property: fcs/pitch/servo_v, type: i16, unit: V, scale: 1.0e-3}
-        - {property: fcs/yaw/servo_v, type: i16, unit: V, scale: 1.0e-3}
-        - {property: fcs/collective/servo_v, type: i16, unit: V, scale: 1.0e-3}
+        # SPRITE names its yaw and collective loops after what they hold: heading, altitude.
+        - {name: fcs/yaw/servo_v, property: fcs/heading/servo_v, type: i16, unit: V, scale: 1.0e-3}
+        - {name: fcs/collective/servo_v, property: fcs/altitude/servo_v, type: i16, unit: V,
+           scale: 1.0e-3}
 
     - name: guidance
       apid: 0x020

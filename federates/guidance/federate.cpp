@@ -127,6 +127,8 @@ class GuidanceFederate : public dds::Federate {
     }
     s.vehicle(vehicle_);
     s.last_rejection(last_rejection_);
+    s.last_command_counter(last_command_counter_);  // echoed by the vehicle's onboard telemetry
+    s.last_command_opcode(last_command_opcode_);
     last_mode_ = s.mode_name().to_string();
 
     msg::GuidanceDemand d;
@@ -203,6 +205,8 @@ class GuidanceFederate : public dds::Federate {
       }
       ++accepted_;
       last_accepted_ns_ = t;
+      last_command_counter_ = tc.counter;
+      last_command_opcode_ = tc.opcode();
     }
   }
 
@@ -217,6 +221,8 @@ class GuidanceFederate : public dds::Federate {
   NavSolution last_nav_;
   bool started_ = false;
   std::optional<core::SimTimeNs> last_accepted_ns_;
+  std::uint32_t last_command_counter_ = 0;  // of the last accepted command (0: none yet)
+  std::uint16_t last_command_opcode_ = 0;
   std::string last_rejection_;
   std::string last_mode_;
   std::uint64_t steps_ = 0, steps_without_nav_ = 0, frames_ = 0, packets_ = 0;

@@ -49,7 +49,9 @@ Json to_json(const msg::GuidanceStatus& s) {
           {"distance_to_go_m", s.distance_to_go_m()},
           {"time_to_go_s", s.time_to_go_s()},
           {"time_since_uplink_s", s.time_since_uplink_s()},
-          {"last_rejection", s.last_rejection().to_string()}};
+          {"last_rejection", s.last_rejection().to_string()},
+          {"last_command_counter", s.last_command_counter()},
+          {"last_command_opcode", s.last_command_opcode()}};
 }
 
 Json to_json(const msg::EnvironmentSample& s) {

@@ -4,9 +4,11 @@
 #include "vehicle/federate.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "dds/registry.h"
+#include "telemetry/command.h"
 #include "vehicle/dynamics/scripted_forces.h"
 #ifdef SKYFED_HAVE_SPRITE
 #include "vehicle/models/sprite/register.h"
@@ -59,6 +61,7 @@ void VehicleFederate::configure(const dds::FederateConfig& cfg, dds::Ports& port
     sensed_[i] = e ? e->value : nullptr;
   }
   altitude_m_ = props.at("body/altitude_m").value;
+  if (auto t = cfg.scenario.find("telemetry")) configure_telemetry(cfg, *t, ports);
 
   environment_in_ = &ports.input<msg::EnvironmentSample>(dds::topic::kEnvironmentSample);
   demand_in_ = &ports.input<msg::GuidanceDemand>(dds::topic::kGuidanceDemand);
@@ -71,6 +74,73 @@ void VehicleFederate::configure(const dds::FederateConfig& cfg, dds::Ports& port
                   vehicle_->state().size(),
                   std::count_if(demand_.begin(), demand_.end(), [](auto* p) { return p; }),
                   std::count_if(sensed_.begin(), sensed_.end(), [](auto* p) { return p; }));
+}
+
+void VehicleFederate::configure_telemetry(const dds::FederateConfig& cfg,
+                                          const core::ConfigNode& section, dds::Ports& ports) {
+  // Other keys of `telemetry:` belong to other federates (guidance, ground): only ours are read.
+  if (!section.is_map()) section.fail("a mapping with dictionary and key_file");
+  const std::string dictionary_path = section.at("dictionary").as_existing_path();
+  dictionary_.emplace(telemetry::Dictionary::load_file(dictionary_path));
+  telemetry::HmacKey key = telemetry::HmacKey::load_file(section.at("key_file").as_existing_path());
+  const OnboardConfig config = OnboardConfig::parse(cfg.scenario, section.find("onboard"));
+  onboard_ = std::make_unique<OnboardTelemetry>(*dictionary_, dictionary_path, std::move(key),
+                                                config, vehicle_->properties());
+  radio_in_ = &ports.events<msg::RadioStatus>(dds::topic::kRadioStatus);
+  uplink_in_ = &ports.events<msg::RadioFrame>(dds::topic::kUplinkRx);
+  guidance_in_ = &ports.input<msg::GuidanceStatus>(dds::topic::kGuidanceStatus);
+  downlink_out_ = &ports.output<msg::RadioFrame>(dds::topic::kDownlinkTx);
+  if (cfg.log)
+    cfg.log->info("vehicle '{}': onboard telemetry from {} ({} packets), downlink {} bit/s, "
+                  "playback share {}, store {} B",
+                  name_, dictionary_path, dictionary_->packets().size(), config.downlink_rate_bps,
+                  config.playback_share, config.store_capacity_bytes);
+}
+
+void VehicleFederate::read_telemetry_inputs(core::SimTimeNs t) {
+  // RadioStatus carries both directions under one key: the latest downlink report counts.
+  std::optional<msg::RadioStatus> status;
+  for (msg::RadioStatus& s : radio_in_->take_until(t))
+    if (s.direction() == 0 && s.vehicle().to_string() == name_) status = std::move(s);
+  if (status) {
+    RadioStatusView v;
+    v.valid_ns = status->header().valid_ns();
+    v.silence = status->silence();
+    v.link_up = status->link_up();
+    v.queue_bytes = status->queue_bytes();
+    v.queue_capacity_bytes = status->queue_capacity_bytes();
+    onboard_->set_radio_status(v);
+  }
+  if (auto g = guidance_in_->latest(name_, t)) {
+    GuidanceView v;
+    v.mode = g->mode();
+    v.waypoint = g->waypoint();
+    v.cross_track_m = g->cross_track_m();
+    v.distance_to_go_m = g->distance_to_go_m();
+    v.time_since_uplink_s = g->time_since_uplink_s();
+    v.last_command_counter = g->last_command_counter();
+    v.last_command_opcode = g->last_command_opcode();
+    onboard_->set_guidance_status(v);
+  }
+  for (const msg::RadioFrame& f : uplink_in_->take_until(t)) {
+    if (f.vehicle().to_string() != name_) continue;
+    ++uplink_frames_;
+    onboard_->receive_uplink(t, f.payload());
+  }
+}
+
+void VehicleFederate::write_downlink(std::vector<DownlinkFrame> frames) {
+  for (DownlinkFrame& d : frames) {
+    msg::RadioFrame f;
+    f.vehicle(name_);
+    f.frame_id(++frame_id_);
+    f.priority(d.priority);
+    f.stored(d.stored);
+    f.offered_ns(d.at_ns);
+    f.delivery_ns(0);
+    f.payload(std::move(d.payload));
+    downlink_out_->write(f, d.at_ns);
+  }
 }
 
 void VehicleFederate::apply_environment(const msg::EnvironmentSample& s) {
@@ -100,7 +170,19 @@ void VehicleFederate::step(dds::StepContext& ctx) {
     for (std::size_t i = 0; i < demand_.size(); ++i)
       if (demand_[i]) *demand_[i] = values[i];
   }
-  vehicle_->advance_to(ctx.t_end_ns);
+  if (onboard_) {
+    read_telemetry_inputs(ctx.t_ns);
+    // Every packet on its exact grid: the vehicle lands on each sample instant in (t, t_end].
+    core::SimTimeNs last = ctx.t_ns;
+    for (core::SimTimeNs s; (s = onboard_->next_sample_ns()) <= ctx.t_end_ns; last = s) {
+      vehicle_->advance_to(s);
+      write_downlink(onboard_->process(s));
+    }
+    vehicle_->advance_to(ctx.t_end_ns);
+    if (last != ctx.t_end_ns) write_downlink(onboard_->process(ctx.t_end_ns));  // playback
+  } else {
+    vehicle_->advance_to(ctx.t_end_ns);
+  }
   publish();
 }
 
@@ -151,6 +233,30 @@ std::string VehicleFederate::finish() {
                      {"min_step_ns", st.min_step_used_ns},
                      {"max_step_ns", st.max_step_used_ns},
                      {"max_error_ratio", st.max_error_ratio}};
+  if (onboard_) {
+    nlohmann::json o;
+    o["frames_live"] = onboard_->frames_live();
+    o["frames_playback"] = onboard_->frames_playback();
+    o["bytes_played_back"] = onboard_->bytes_played_back();
+    o["store_packets"] = onboard_->store_packets();
+    o["store_bytes"] = onboard_->store_bytes();
+    o["commands_accepted"] = onboard_->commands_accepted();
+    o["commands_rejected"] = onboard_->commands_rejected();
+    o["rejections"] = onboard_->rejections();
+    o["uplink_frames"] = uplink_frames_;
+    o["other_consumer_packets"] = onboard_->other_consumer_packets();
+    o["last_command_counter"] = onboard_->last_command_counter();
+    nlohmann::json apids = nlohmann::json::object();
+    for (const auto& [apid, n] : onboard_->counts()) {
+      char name[8];
+      std::snprintf(name, sizeof name, "0x%03X", apid);
+      apids[name] = {{"generated", n.generated},     {"offered_live", n.offered_live},
+                     {"stored", n.stored},           {"played_back", n.played_back},
+                     {"dropped_store", n.dropped_store}, {"cleared", n.cleared}};
+    }
+    o["apids"] = apids;
+    j["onboard"] = o;
+  }
   return j.dump();
 }
 
