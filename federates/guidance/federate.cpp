@@ -5,6 +5,7 @@
 // Also the test stand-ins "guidance_point_mass" and "guidance_uplink_stub".
 #include "guidance/federate.h"
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -304,6 +305,10 @@ class PointMassFederate : public dds::Federate {
 //   commands: [{at: 5s, command: hold_here, args: [..], records: [[..], ..],
 //               tamper: false,    # flip the last HMAC octet (fails authentication)
 //               replay: false}]   # re-send the previous frame's bytes instead (stale counter)
+//   heartbeat_period: 1s          # also a heartbeat at every multiple of it (after a scripted
+//                                 # command at the same instant); counters follow time order
+//   publish: rx                   # rx: delivered at its time; tx: handed to the radio at its
+//                                 # time (RadioFrame.uplink.tx, the link federate delivers it)
 class UplinkStub : public dds::Federate {
  public:
   void configure(const dds::FederateConfig& cfg, dds::Ports& ports) override {
@@ -312,14 +317,36 @@ class UplinkStub : public dds::Federate {
     telemetry::CommandEncoder encoder(files_->dictionary, files_->key);
     auto s = testing_section(cfg);
     if (!s) cfg.scenario.at("testing").at(cfg.name);  // fails: the script is required
-    s->allow_only({"commands"});
+    s->allow_only({"commands", "heartbeat_period", "publish"});
+    const bool tx = s->find("publish") && s->at("publish").as_enum({"rx", "tx"}) == "tx";
+    // Scripted commands (nullopt: a heartbeat) merged in time order before signing.
+    std::vector<std::pair<core::SimTimeNs, std::optional<core::ConfigNode>>> script;
     core::SimTimeNs last_at = 0;
-    for (const auto& c : s->at("commands").items()) {
-      c.allow_only({"at", "command", "args", "records", "tamper", "replay"});
+    if (auto commands = s->find("commands"))
+      for (const auto& c : commands->items()) {
+        const core::SimTimeNs at = c.at("at").as_duration(1);
+        if (at < last_at) c.at("at").fail("times in non-decreasing order");
+        script.emplace_back(last_at = at, c);
+      }
+    if (auto hb = s->find("heartbeat_period")) {
+      const core::SimTimeNs period = hb->as_duration(1);
+      for (core::SimTimeNs at = period; at <= cfg.federation.duration_ns; at += period)
+        script.emplace_back(at, std::nullopt);
+      std::stable_sort(script.begin(), script.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
+    for (const auto& [at, entry] : script) {
       Scripted e;
-      e.at_ns = c.at("at").as_duration(1);
-      if (e.at_ns < last_at) c.at("at").fail("times in non-decreasing order");
-      last_at = e.at_ns;
+      e.at_ns = at;
+      if (!entry) {
+        auto encoded = encoder.encode("heartbeat", {}, {});
+        if (!encoded.ok()) s->at("heartbeat_period").fail("a dictionary with a heartbeat command");
+        e.payload = *encoded.value;
+        frames_.push_back(std::move(e));
+        continue;
+      }
+      const core::ConfigNode& c = *entry;
+      c.allow_only({"at", "command", "args", "records", "tamper", "replay"});
       if (c.get_bool("replay", false)) {
         if (frames_.empty()) c.at("replay").fail("a replay after at least one command");
         e.payload = frames_.back().payload;
@@ -340,7 +367,7 @@ class UplinkStub : public dds::Federate {
       if (e.payload.size() > kMaxPayloadBytes) c.fail("a command that fits one 4096-octet frame");
       frames_.push_back(std::move(e));
     }
-    out_ = &ports.output<msg::RadioFrame>(dds::topic::kUplinkRx);
+    out_ = &ports.output<msg::RadioFrame>(tx ? dds::topic::kUplinkTx : dds::topic::kUplinkRx);
   }
 
   void step(dds::StepContext& ctx) override {
