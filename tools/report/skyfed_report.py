@@ -263,14 +263,15 @@ def plot_angle(ax, t, values, *args, **kw):
 
 
 def moving_rate_bps(t, cumulative_bytes, window_s):
-    """Bit rate over the trailing `window_s` from a cumulative byte counter."""
+    """Bit rate over the trailing `window_s` from a cumulative byte counter; NaN until a whole
+    window of history exists (a shorter one would turn the first frame into a spike)."""
     out, j = [], 0
     for k in range(len(t)):
         while j < k and t[k] - t[j + 1] >= window_s:
             j += 1
         dt = t[k] - t[j]
-        out.append((cumulative_bytes[k] - cumulative_bytes[j]) * 8 / dt if dt > 0
-                   else float("nan"))
+        out.append((cumulative_bytes[k] - cumulative_bytes[j]) * 8 / dt
+                   if dt >= window_s * (1 - 1e-9) else float("nan"))
     return out
 
 
@@ -348,8 +349,12 @@ class Report:
         rows = []
 
         def row(label, key, value, unit=""):
-            rows.append('<tr><th>%s</th><td data-summary="%s">%s</td><td>%s</td></tr>' % (
-                html.escape(label), html.escape(key), html.escape(str(value)), html.escape(unit)))
+            # data-value: summary.json's value exactly; the cell text: floats to 6 digits.
+            text = "%.6g" % value if isinstance(value, float) else str(value)
+            rows.append('<tr><th>%s</th><td data-summary="%s" data-value="%s">%s</td><td>%s'
+                        '</td></tr>' % (html.escape(label), html.escape(key),
+                                        html.escape(json.dumps(value)), html.escape(text),
+                                        html.escape(unit)))
 
         if not s:
             self.sections.append(("header", "Run", '<p class="note">summary.json is absent: '
@@ -555,7 +560,7 @@ class Report:
                     ", and there is no ground.sqlite (no ground federate ran).")
             return self.absent("actuators", "Rotor and actuator quantities", why)
         n = (1 if rotor_fields else 0) + (1 if fcs else 0)
-        fig, axes = self.plt.subplots(n, 1, figsize=(10, 3.2 * n + 0.5), sharex=True,
+        fig, axes = self.plt.subplots(n, 1, figsize=(10, max(5.0, 3.2 * n + 0.5)), sharex=True,
                                       squeeze=False)
         axes = [a[0] for a in axes]
         k = 0

@@ -5,6 +5,7 @@
 # ground's nav data across a silence, bad run directories rejected with exit 2.
 # Environment: SKYFED_BIN (skyfed), SKYFED_SOURCE_DIR, SKYFED_GROUND_DEMO (optional).
 import base64
+import html
 import json
 import os
 import re
@@ -124,7 +125,18 @@ testing:
       - {vehicle: sprite-1, direction: downlink, bytes: 100, period: 100ms, start: 60ms}
 """
 
-SCENARIOS = {"vehicle": VEHICLE, "point_mass": POINT_MASS, "mission": MISSION}
+# The mission with the ground federate instead of the test flow: the vehicle's telemetry goes
+# through the link to the ground, which archives it in RUN_DIR/ground.sqlite; 6 s silence at 8 s.
+GROUND = MISSION.replace("name: report-mission", "name: report-ground").replace(
+    "domain: 177", "domain: 178").replace("duration: 20s", "duration: 30s").replace(
+    "  radio_source: {period: 1}\n", "  ground/sprite-1: {period: 1}\n").replace(
+    """testing:
+  radio_source:
+    flows:
+      - {vehicle: sprite-1, direction: downlink, bytes: 100, period: 100ms, start: 60ms}
+""", "ground:\n  archive_batch_packets: 50\n")
+
+SCENARIOS = {"vehicle": VEHICLE, "point_mass": POINT_MASS, "mission": MISSION, "ground": GROUND}
 
 
 def make_run(name, run_dir):
@@ -228,7 +240,8 @@ class ReportCase(unittest.TestCase):
             self.assertGreater(len(data), 20000, name)
 
     def check_header(self):
-        cells = dict(re.findall(r'<td data-summary="([\w.]+)">([^<]*)</td>', self.page))
+        cells = {k: (v, text) for k, v, text in re.findall(
+            r'<td data-summary="([\w.]+)" data-value="([^"]*)">([^<]*)</td>', self.page)}
         for key in ("scenario", "seed", "outcome", "mode", "pacing", "sim_time_s",
                     "steps_completed", "steps_total", "step_ns", "wall_time_s",
                     "speed_vs_realtime", "overruns.count", "digest"):
@@ -236,10 +249,12 @@ class ReportCase(unittest.TestCase):
             for part in key.split("."):
                 value = value[part]
             self.assertIn(key, cells)
-            if isinstance(value, (int, float)):
-                self.assertEqual(float(cells[key]), float(value), key)
+            exact, text = cells[key]
+            self.assertEqual(json.loads(html.unescape(exact)), value, key)
+            if isinstance(value, float):  # shown to 6 significant digits
+                self.assertAlmostEqual(float(text), value, delta=abs(value) * 1e-5, msg=key)
             else:
-                self.assertEqual(cells[key], str(value), key)
+                self.assertEqual(text, str(value), key)
         digests = dict(re.findall(r'<td data-federate-digest="([^"]+)">([0-9a-f]+)</td>',
                                   self.page))
         self.assertEqual(digests, {n: f["digest"] for n, f in self.summary["federates"].items()})
@@ -359,6 +374,44 @@ class ReportGroundArchive(ReportCase):
         cells = re.findall(r"<tr><td>[^<]+</td><td>(\d+)</td><td>(\d+)</td>",
                            self.sections["staleness"][1])
         self.assertEqual(sum(int(s) for _, s in cells), stored)
+
+
+@unittest.skipUnless(os.environ.get("SKYFED_HAVE_GROUND") == "1", "no ground federate in skyfed")
+class ReportGroundFederate(ReportCase):
+    """SPRITE, guidance, link and the ground federate: every section from real data."""
+    scenario = "ground"
+
+    def test_every_section_present_with_its_plot(self):
+        self.check_report_written()
+        self.check_sections(set(SECTIONS))
+        self.check_pngs(["position", "attitude", "speeds", "demands", "actuators", "track",
+                         "modes", "link", "staleness"])
+        self.check_header()
+
+    def test_actuators_are_the_received_servo_voltages(self):
+        body = self.sections["actuators"][1]
+        for axis in ("roll", "pitch", "heading", "altitude"):
+            self.assertIn("fcs/%s/servo_v" % axis, body)
+
+    def test_max_nav_age_is_the_silence_plus_at_most_two_nav_periods(self):
+        # Silence [8 s, 14 s): the last nav packet before it was sampled at most one 100 ms
+        # period before 8 s, the first fresh one after it at most one period after 14 s (the
+        # onboard side sends live packets before playback), plus its time on air (< 50 ms at
+        # 19.2 kbit/s) and one 10 ms step: 6.0 s to 6.25 s.
+        m = re.search(r'data-max-age-s="([\d.]+)"', self.sections["staleness"][1])
+        self.assertIsNotNone(m)
+        self.assertGreaterEqual(float(m.group(1)), 6.0)
+        self.assertLessEqual(float(m.group(1)), 6.25)
+
+    def test_stored_packets_and_los_reported(self):
+        g = sqlite3.connect(os.path.join(self.run_dir, "ground.sqlite"))
+        stored = g.execute("SELECT COUNT(*) FROM packets WHERE stored=1").fetchone()[0]
+        self.assertGreater(stored, 0)
+        cells = re.findall(r"<tr><td>[^<]+</td><td>(\d+)</td><td>(\d+)</td>",
+                           self.sections["staleness"][1])
+        self.assertEqual(sum(int(s) for _, s in cells), stored)
+        self.assertIn("nav (apid 0x010)", self.sections["staleness"][1])
+        self.assertIn("LOS", self.sections["events"][1])
 
 
 class ReportBadRunDir(unittest.TestCase):
