@@ -239,6 +239,15 @@ class ReportCase(unittest.TestCase):
             # figure of that size to under 10 kB.
             self.assertGreater(len(data), 20000, name)
 
+    def check_played_back_count(self):
+        """The staleness table's played-back column sums to the archive's stored packets."""
+        g = sqlite3.connect(os.path.join(self.run_dir, "ground.sqlite"))
+        stored = g.execute("SELECT COUNT(*) FROM packets WHERE stored=1").fetchone()[0]
+        self.assertGreater(stored, 0)
+        cells = re.findall(r"<tr><td>[^<]+</td><td>(\d+)</td><td>(\d+)</td>",
+                           self.sections["staleness"][1])
+        self.assertEqual(sum(int(s) for _, s in cells), stored)
+
     def check_header(self):
         cells = {k: (v, text) for k, v, text in re.findall(
             r'<td data-summary="([\w.]+)" data-value="([^"]*)">([^<]*)</td>', self.page)}
@@ -368,12 +377,7 @@ class ReportGroundArchive(ReportCase):
         self.assertLessEqual(float(m.group(1)), 10.1 + 1e-9)
 
     def test_played_back_packets_counted(self):
-        g = sqlite3.connect(os.path.join(self.run_dir, "ground.sqlite"))
-        stored = g.execute("SELECT COUNT(*) FROM packets WHERE stored=1").fetchone()[0]
-        self.assertGreater(stored, 0)
-        cells = re.findall(r"<tr><td>[^<]+</td><td>(\d+)</td><td>(\d+)</td>",
-                           self.sections["staleness"][1])
-        self.assertEqual(sum(int(s) for _, s in cells), stored)
+        self.check_played_back_count()
 
 
 @unittest.skipUnless(os.environ.get("SKYFED_HAVE_GROUND") == "1", "no ground federate in skyfed")
@@ -404,12 +408,7 @@ class ReportGroundFederate(ReportCase):
         self.assertLessEqual(float(m.group(1)), 6.25)
 
     def test_stored_packets_and_los_reported(self):
-        g = sqlite3.connect(os.path.join(self.run_dir, "ground.sqlite"))
-        stored = g.execute("SELECT COUNT(*) FROM packets WHERE stored=1").fetchone()[0]
-        self.assertGreater(stored, 0)
-        cells = re.findall(r"<tr><td>[^<]+</td><td>(\d+)</td><td>(\d+)</td>",
-                           self.sections["staleness"][1])
-        self.assertEqual(sum(int(s) for _, s in cells), stored)
+        self.check_played_back_count()
         self.assertIn("nav (apid 0x010)", self.sections["staleness"][1])
         self.assertIn("LOS", self.sections["events"][1])
 
