@@ -494,6 +494,11 @@ class Report:
             g = self.ground_param(gair)
             axes[0].plot(col(g, 0), col(g, 2), ".", ms=2, color=C_GROUND,
                          label="airspeed, " + L_GROUND)
+        gvd = self.first_ground("body/vd_mps")
+        if gvd:
+            g = self.ground_param(gvd)
+            axes[1].plot(col(g, 0), [-v for v in col(g, 2)], ".", ms=2, color=C_GROUND,
+                         label="climb rate, " + L_GROUND)
         for ax in axes:
             shade(ax, self.any_silence(), "radio silence")
             ax.legend(loc="best")
@@ -504,7 +509,7 @@ class Report:
         fig.tight_layout()
         self.section("speeds", "Speeds", self.save(fig, "speeds") + self.sources(
             "VehicleState.velocity_ned_mps, airspeed_mps", "NavSolution.velocity_ned_mps",
-            [gair]))
+            [gair, gvd]))
 
     def demands(self):
         run = self.run
