@@ -332,3 +332,63 @@ TEST_F(TelemetrySilence, InProcessRunHasTheSameDigests) {
   EXPECT_EQ(a["federates"]["vehicle/sprite-1"]["stats"]["onboard"],
             b["federates"]["vehicle/sprite-1"]["stats"]["onboard"]);
 }
+
+// Vehicle telecommands through the federate (uplink rx frames from guidance_uplink_stub, the
+// scenario's demo key): nav stopped at 1 s, a clear_store, a tampered command and one for
+// guidance. In-process, 4 s, DDS domain 161 (not used in-process, kept distinct).
+TEST(TelemetryCommands, UplinkCommandsReachTheOnboardSideAndAreEchoed) {
+  TempDir dir("tmcmd");
+  const std::string text =
+      "name: telemetry-commands\n"
+      "seed: 7\n"
+      "federation: {domain: 161, step: 10ms, duration: 4s, pacing: afap, join_timeout: 60s}\n"
+      "federates:\n"
+      "  vehicle/sprite-1: {period: 1}\n"
+      "  guidance_uplink_stub/sprite-1: {period: 1}\n"
+      "  recorder: {period: 1}\n"
+      "vehicles:\n"
+      "  sprite-1: {model: " + src("deploy/vehicles/sprite.yaml") + "}\n"
+      "telemetry:\n"
+      "  dictionary: " + src("deploy/telemetry/sprite.yaml") + "\n"
+      "  key_file: " + src("deploy/keys/demo.key") + "\n"
+      "  onboard: {downlink_rate_bps: 9600}\n"
+      "testing:\n"
+      "  guidance_uplink_stub/sprite-1:\n"
+      "    commands:\n"
+      "      - {at: 1s, command: set_telemetry_rate, args: [16, 0]}\n"      // counter 1
+      "      - {at: 2s, command: clear_store}\n"                           // counter 2
+      "      - {at: 2500ms, command: set_telemetry_rate, args: [17, 0], tamper: true}\n"  // 3
+      "      - {at: 3s, command: set_speed, args: [4]}\n";                 // counter 4: guidance's
+  const std::string file = dir.file("c.yaml", text);
+  Process p({bin("skyfed"), "run", file, "--out", dir.path() + "/run", "--in-process", "--quiet"},
+            dir.path() + "/log");
+  ASSERT_EQ(p.wait(120s).value_or(-1), 0) << read_text(dir.path() + "/log");
+  const auto o = summary(dir.path() + "/run")["federates"]["vehicle/sprite-1"]["stats"]["onboard"];
+  EXPECT_EQ(o["uplink_frames"], 4);
+  EXPECT_EQ(o["commands_accepted"], 2);
+  EXPECT_EQ(o["commands_rejected"], 1);
+  EXPECT_EQ(o["rejections"]["bad_hmac"], 1);
+  EXPECT_EQ(o["other_consumer_packets"], 1);
+  // The stop arrives valid at 1 s and is executed at the step starting at 1 s: nav 0.1 .. 1.0 s.
+  EXPECT_EQ(o["apids"]["0x010"]["generated"], 10);
+  EXPECT_EQ(o["apids"]["0x011"]["generated"], 20);  // the tampered stop was not executed
+  // The onboard packets at 3 s and 4 s echo clear_store (0x102) with counter 2.
+  const auto d = tlm::Dictionary::load_file(src("deploy/telemetry/sprite.yaml"));
+  std::vector<Decoded> echo;
+  for (const Decoded& x : packets(d, frames(dir.path() + "/run/run.sqlite", "RadioFrame.downlink.tx")))
+    if (x.apid == 0x030) echo.push_back(x);
+  ASSERT_EQ(echo.size(), 4u);
+  const auto frame_rows = frames(dir.path() + "/run/run.sqlite", "RadioFrame.downlink.tx");
+  for (const Frame& f : frame_rows) {
+    for (auto pk : tlm::split_packets(f.f.payload()).packets) {
+      auto t = tlm::decode_telemetry(d, pk);
+      if (!t.ok() || t.value->apid != 0x030) continue;
+      const double at_s = static_cast<double>(t.value->onboard_time_ns) / 1e9;
+      const bool after = at_s > 2.5;
+      EXPECT_EQ(*t.value->value("tm/last_command_counter"), after ? 2 : (at_s > 1.5 ? 1 : 0))
+          << at_s;
+      EXPECT_EQ(*t.value->value("tm/last_command_opcode"), after ? 0x102 : (at_s > 1.5 ? 0x100 : 0))
+          << at_s;
+    }
+  }
+}
