@@ -25,6 +25,8 @@ const char* const kSensorNames[5] = {"sensors/roll_rad", "sensors/pitch_rad",
 
 void put(std::array<double, 3>& dst, const Eigen::Vector3d& v) { dst = {v[0], v[1], v[2]}; }
 
+constexpr std::size_t kMaxFramePayloadBytes = 4096;  // RadioFrame.payload is sequence<octet, 4096>
+
 }  // namespace
 
 void VehicleFederate::UsedSamples::see(const msg::SampleHeader& h) {
@@ -82,6 +84,11 @@ void VehicleFederate::configure_telemetry(const dds::FederateConfig& cfg,
   if (!section.is_map()) section.fail("a mapping with dictionary and key_file");
   const std::string dictionary_path = section.at("dictionary").as_existing_path();
   dictionary_.emplace(telemetry::Dictionary::load_file(dictionary_path));
+  for (const telemetry::PacketSpec& p : dictionary_->packets())
+    if (p.packet_bytes() > kMaxFramePayloadBytes)
+      section.at("dictionary")
+          .fail("a dictionary whose packets fit one RadioFrame (4096 octets; '" + p.name +
+                "' has " + std::to_string(p.packet_bytes()) + ")");
   telemetry::HmacKey key = telemetry::HmacKey::load_file(section.at("key_file").as_existing_path());
   const OnboardConfig config = OnboardConfig::parse(cfg.scenario, section.find("onboard"));
   onboard_ = std::make_unique<OnboardTelemetry>(*dictionary_, dictionary_path, std::move(key),

@@ -4,9 +4,8 @@
 // RadioFrame.downlink.tx/.rx: nothing delivered inside the window, the stored packets arrive
 // afterwards marked stored, every packet generated onboard arrives exactly once, LinkStats add up.
 // Run once with real processes and once --in-process (same digests). DDS domains 160-164.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include <map>
 #include <set>
@@ -39,7 +38,9 @@ std::string scenario(int domain) {
   return "name: telemetry-silence\n"
          "seed: 7\n"
          "federation:\n"
-         "  domain: " + std::to_string(domain) + "\n"
+         "  domain: " +
+         std::to_string(domain) +
+         "\n"
          "  step: 10ms\n"
          "  duration: 120s\n"
          "  pacing: afap\n"
@@ -51,7 +52,9 @@ std::string scenario(int domain) {
          "  recorder: {period: 1}\n"
          "vehicles:\n"
          "  sprite-1:\n"
-         "    model: " + src("deploy/vehicles/sprite.yaml") + "\n"
+         "    model: " +
+         src("deploy/vehicles/sprite.yaml") +
+         "\n"
          "    initial: {position_ned_m: [0, 0, -10]}\n"
          "environment:\n"
          "  atmosphere: {model: isa1976}\n"
@@ -60,8 +63,12 @@ std::string scenario(int domain) {
          "  uplink: {rate_bps: 2400, overhead_bytes: 12, latency: 2ms}\n"
          "  silence: [{from: 10480ms, for: 30s, direction: downlink}]\n"
          "telemetry:\n"
-         "  dictionary: " + src("deploy/telemetry/sprite.yaml") + "\n"
-         "  key_file: " + src("deploy/keys/demo.key") + "\n"
+         "  dictionary: " +
+         src("deploy/telemetry/sprite.yaml") +
+         "\n"
+         "  key_file: " +
+         src("deploy/keys/demo.key") +
+         "\n"
          "  onboard: {downlink_rate_bps: 9600, playback_share: 0.3, store_capacity_bytes: 65536}\n";
 }
 
@@ -73,9 +80,8 @@ struct Frame {
 // RadioFrame rows of `topic`, deserialized from the recorded CDR, in valid-time order.
 std::vector<Frame> frames(const std::string& db, const std::string& topic) {
   std::vector<Frame> out;
-  for (const std::string& r :
-       query(db, "SELECT valid_ns, hex(cdr) FROM samples WHERE topic='" + topic +
-                     "' ORDER BY valid_ns, seq")) {
+  for (const std::string& r : query(db, "SELECT valid_ns, hex(cdr) FROM samples WHERE topic='" +
+                                            topic + "' ORDER BY valid_ns, seq")) {
     const auto bar = r.find('|');
     const std::string hex = r.substr(bar + 1);
     eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(hex.size() / 2));
@@ -126,9 +132,9 @@ class TelemetrySilence : public ::testing::Test {
     Process p({bin("skyfed"), "run", file, "--out", dir_->path() + "/run", "--quiet"}, log);
     rc_ = p.wait(240s).value_or(-1);
     const std::string log2 = dir_->path() + "/inproc.log";
-    Process q({bin("skyfed"), "run", file, "--out", dir_->path() + "/inproc", "--in-process",
-               "--quiet"},
-              log2);
+    Process q(
+        {bin("skyfed"), "run", file, "--out", dir_->path() + "/inproc", "--in-process", "--quiet"},
+        log2);
     rc_inproc_ = q.wait(240s).value_or(-1);
     if (rc_ != 0) std::cerr << read_text(log);
     if (rc_inproc_ != 0) std::cerr << read_text(log2);
@@ -138,7 +144,9 @@ class TelemetrySilence : public ::testing::Test {
     ASSERT_EQ(rc_, 0);
     db_ = dir_->path() + "/run/run.sqlite";
   }
-  static tlm::Dictionary dict() { return tlm::Dictionary::load_file(src("deploy/telemetry/sprite.yaml")); }
+  static tlm::Dictionary dict() {
+    return tlm::Dictionary::load_file(src("deploy/telemetry/sprite.yaml"));
+  }
   static nlohmann::json onboard_stats() {
     return summary(dir_->path() + "/run")["federates"]["vehicle/sprite-1"]["stats"]["onboard"];
   }
@@ -178,9 +186,10 @@ TEST_F(TelemetrySilence, PacketsSampledInTheWindowArriveAfterItMarkedStored) {
   const auto rx = packets(dict(), frames(db_, "RadioFrame.downlink.rx"));
   long long stored = 0;
   for (const Decoded& p : rx) {
-    const bool in_window = p.onboard_ns > kSilenceFromNs + kStepNs && p.onboard_ns <= kSilenceUntilNs;
-    EXPECT_EQ(p.stored, in_window) << "apid " << p.apid << " count " << p.count << " at "
-                                   << p.onboard_ns;
+    const bool in_window =
+        p.onboard_ns > kSilenceFromNs + kStepNs && p.onboard_ns <= kSilenceUntilNs;
+    EXPECT_EQ(p.stored, in_window)
+        << "apid " << p.apid << " count " << p.count << " at " << p.onboard_ns;
     if (p.stored) {
       ++stored;
       EXPECT_GE(p.at_ns, kSilenceUntilNs);
@@ -236,8 +245,9 @@ TEST_F(TelemetrySilence, EveryGeneratedPacketIsReceivedExactlyOnce) {
   // Onboard: each APID's packets 0 .. generated-1 were offered once (live or played back).
   std::map<std::uint16_t, std::set<std::uint16_t>> offered, received;
   for (const Decoded& p : tx) EXPECT_TRUE(offered[p.apid].insert(p.count).second);
-  for (const Decoded& p : rx) EXPECT_TRUE(received[p.apid].insert(p.count).second)
-      << "apid " << p.apid << " count " << p.count << " received twice";
+  for (const Decoded& p : rx)
+    EXPECT_TRUE(received[p.apid].insert(p.count).second)
+        << "apid " << p.apid << " count " << p.count << " received twice";
   long long generated_total = 0;
   for (const tlm::PacketSpec& spec : d.packets()) {
     char name[8];
@@ -260,9 +270,10 @@ TEST_F(TelemetrySilence, EveryGeneratedPacketIsReceivedExactlyOnce) {
     EXPECT_TRUE(tx_ids.count(f.f.frame_id()));
     EXPECT_TRUE(rx_ids.insert(f.f.frame_id()).second);
   }
-  const auto last = query(db_, "SELECT json FROM samples WHERE topic='LinkStats' AND "
-                               "json_extract(json,'$.direction')='downlink' ORDER BY valid_ns DESC "
-                               "LIMIT 1");
+  const auto last = query(db_,
+                          "SELECT json FROM samples WHERE topic='LinkStats' AND "
+                          "json_extract(json,'$.direction')='downlink' ORDER BY valid_ns DESC "
+                          "LIMIT 1");
   ASSERT_EQ(last.size(), 1u);
   const auto ls = nlohmann::json::parse(last[0]);
   EXPECT_EQ(ls["dropped_queue_frames"], 0);
@@ -272,8 +283,8 @@ TEST_F(TelemetrySilence, EveryGeneratedPacketIsReceivedExactlyOnce) {
   const long long undelivered = static_cast<long long>(tx_ids.size() - rx_ids.size());
   // The recorder's last LinkStats (valid at the end) counts the tx frames offered up to the
   // link's last step; frames offered in the last step are not yet in it.
-  const long long offered_after_stats = static_cast<long long>(tx_ids.size()) -
-                                        ls["offered_frames"].get<long long>();
+  const long long offered_after_stats =
+      static_cast<long long>(tx_ids.size()) - ls["offered_frames"].get<long long>();
   EXPECT_GE(offered_after_stats, 0);
   EXPECT_EQ(undelivered, ls["queued_frames"].get<long long>() +
                              ls["in_flight_frames"].get<long long>() + offered_after_stats);
@@ -284,7 +295,8 @@ TEST_F(TelemetrySilence, EveryGeneratedPacketIsReceivedExactlyOnce) {
   // Packets not received are only those in frames the link still holds at the end.
   long long held_packets = 0;
   for (const Frame& f : tx_frames)
-    if (!rx_ids.count(f.f.frame_id())) held_packets += tlm::split_packets(f.f.payload()).packets.size();
+    if (!rx_ids.count(f.f.frame_id()))
+      held_packets += tlm::split_packets(f.f.payload()).packets.size();
   EXPECT_EQ(missing, held_packets);
   EXPECT_EQ(static_cast<long long>(rx.size()) + held_packets, generated_total);
   // The playback ends near 98.7 s and the radio's backlog of stored frames drains by about
@@ -316,9 +328,10 @@ TEST_F(TelemetrySilence, LinkStatsAddUpAtEveryRecordedStep) {
   EXPECT_EQ(query_int(db_, "SELECT COUNT(*) FROM samples WHERE topic='LinkStats'"),
             2 * kDurationNs / kStepNs);
   // The modem told the vehicle about the silence for exactly the window, 3000 steps.
-  EXPECT_EQ(query_int(db_, "SELECT COUNT(*) FROM samples WHERE topic='RadioStatus' AND "
-                           "json_extract(json,'$.silence') AND "
-                           "json_extract(json,'$.direction')='downlink'"),
+  EXPECT_EQ(query_int(db_,
+                      "SELECT COUNT(*) FROM samples WHERE topic='RadioStatus' AND "
+                      "json_extract(json,'$.silence') AND "
+                      "json_extract(json,'$.direction')='downlink'"),
             (kSilenceUntilNs - kSilenceFromNs) / kStepNs);
 }
 
@@ -347,18 +360,24 @@ TEST(TelemetryCommands, UplinkCommandsReachTheOnboardSideAndAreEchoed) {
       "  guidance_uplink_stub/sprite-1: {period: 1}\n"
       "  recorder: {period: 1}\n"
       "vehicles:\n"
-      "  sprite-1: {model: " + src("deploy/vehicles/sprite.yaml") + "}\n"
+      "  sprite-1: {model: " +
+      src("deploy/vehicles/sprite.yaml") +
+      "}\n"
       "telemetry:\n"
-      "  dictionary: " + src("deploy/telemetry/sprite.yaml") + "\n"
-      "  key_file: " + src("deploy/keys/demo.key") + "\n"
+      "  dictionary: " +
+      src("deploy/telemetry/sprite.yaml") +
+      "\n"
+      "  key_file: " +
+      src("deploy/keys/demo.key") +
+      "\n"
       "  onboard: {downlink_rate_bps: 9600}\n"
       "testing:\n"
       "  guidance_uplink_stub/sprite-1:\n"
       "    commands:\n"
-      "      - {at: 1s, command: set_telemetry_rate, args: [16, 0]}\n"      // counter 1
-      "      - {at: 2s, command: clear_store}\n"                           // counter 2
+      "      - {at: 1s, command: set_telemetry_rate, args: [16, 0]}\n"  // counter 1
+      "      - {at: 2s, command: clear_store}\n"                        // counter 2
       "      - {at: 2500ms, command: set_telemetry_rate, args: [17, 0], tamper: true}\n"  // 3
-      "      - {at: 3s, command: set_speed, args: [4]}\n";                 // counter 4: guidance's
+      "      - {at: 3s, command: set_speed, args: [4]}\n";  // counter 4: guidance's
   const std::string file = dir.file("c.yaml", text);
   Process p({bin("skyfed"), "run", file, "--out", dir.path() + "/run", "--in-process", "--quiet"},
             dir.path() + "/log");
@@ -375,7 +394,8 @@ TEST(TelemetryCommands, UplinkCommandsReachTheOnboardSideAndAreEchoed) {
   // The onboard packets at 3 s and 4 s echo clear_store (0x102) with counter 2.
   const auto d = tlm::Dictionary::load_file(src("deploy/telemetry/sprite.yaml"));
   std::vector<Decoded> echo;
-  for (const Decoded& x : packets(d, frames(dir.path() + "/run/run.sqlite", "RadioFrame.downlink.tx")))
+  for (const Decoded& x :
+       packets(d, frames(dir.path() + "/run/run.sqlite", "RadioFrame.downlink.tx")))
     if (x.apid == 0x030) echo.push_back(x);
   ASSERT_EQ(echo.size(), 4u);
   const auto frame_rows = frames(dir.path() + "/run/run.sqlite", "RadioFrame.downlink.tx");

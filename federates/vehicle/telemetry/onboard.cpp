@@ -31,8 +31,7 @@ OnboardConfig OnboardConfig::parse(const core::ConfigNode& scenario,
   if (onboard) {
     if (!onboard->is_map()) onboard->fail("a mapping of onboard telemetry settings");
     onboard->allow_only({"downlink_rate_bps", "playback_share", "store_capacity_bytes",
-                         "max_frame_bytes", "pack_packets", "auto_playback",
-                         "playback_priority"});
+                         "max_frame_bytes", "pack_packets", "auto_playback", "playback_priority"});
     if (auto r = onboard->find("downlink_rate_bps")) rate = r->as_int(1, 100'000'000'000);
     if (auto s = onboard->find("playback_share")) {
       c.playback_share = s->as_double(0.0, 1.0);
@@ -40,8 +39,8 @@ OnboardConfig OnboardConfig::parse(const core::ConfigNode& scenario,
     }
     c.store_capacity_bytes =
         onboard->get_int("store_capacity_bytes", c.store_capacity_bytes, 0, 1'000'000'000'000);
-    c.max_frame_bytes = onboard->get_int("max_frame_bytes", c.max_frame_bytes, 1,
-                                         kMaxRadioFrameBytes);
+    c.max_frame_bytes =
+        onboard->get_int("max_frame_bytes", c.max_frame_bytes, 1, kMaxRadioFrameBytes);
     c.pack_packets = onboard->get_bool("pack_packets", c.pack_packets);
     c.auto_playback = onboard->get_bool("auto_playback", c.auto_playback);
     c.playback_priority =
@@ -53,8 +52,9 @@ OnboardConfig OnboardConfig::parse(const core::ConfigNode& scenario,
     const auto r = down && down->is_map() ? down->find("rate_bps") : std::nullopt;
     if (!r) {
       const core::ConfigNode& where = onboard ? *onboard : scenario.at("telemetry");
-      where.fail("telemetry.onboard.downlink_rate_bps (or a link.downlink.rate_bps) [bit/s]: the "
-                 "playback share needs the downlink rate");
+      where.fail(
+          "telemetry.onboard.downlink_rate_bps (or a link.downlink.rate_bps) [bit/s]: the "
+          "playback share needs the downlink rate");
     }
     rate = r->as_int(1, 100'000'000'000);
   }
@@ -95,10 +95,10 @@ OnboardTelemetry::OnboardTelemetry(const telemetry::Dictionary& dictionary,
         const core::ConfigNode root = core::ConfigNode::load_file(dictionary_path);
         root.at("telemetry").at("packets").at(i).at("fields").at(j).at("property").fail(expected);
       }
-      throw core::ConfigError(dictionary_.name(), 0, 0,
-                              "telemetry.packets[" + std::to_string(i) + "].fields[" +
-                                  std::to_string(j) + "].property",
-                              expected);
+      throw core::ConfigError(
+          dictionary_.name(), 0, 0,
+          "telemetry.packets[" + std::to_string(i) + "].fields[" + std::to_string(j) + "].property",
+          expected);
     }
     counts_[s.spec->apid];  // every APID appears in the statistics
     schedule_.push_back(std::move(s));
@@ -273,8 +273,9 @@ std::vector<DownlinkFrame> OnboardTelemetry::process(core::SimTimeNs t_ns) {
     while (s.next_ns <= t_ns) s.next_ns += s.period_ns;
   }
   // The queue toward the radio: most urgent first, then dictionary order.
-  std::stable_sort(live.begin(), live.end(),
-                   [](const LivePacket& a, const LivePacket& b) { return a.priority < b.priority; });
+  std::stable_sort(live.begin(), live.end(), [](const LivePacket& a, const LivePacket& b) {
+    return a.priority < b.priority;
+  });
 
   std::vector<DownlinkFrame> out;
   bool blocked = !radio_ready();

@@ -32,9 +32,9 @@ struct OnboardConfig {
   double playback_share = 0.3;
   std::int64_t store_capacity_bytes = 262144;  // [byte] of stored packets; drop-oldest when full
   std::int64_t max_frame_bytes = 1024;         // [byte] 1..4096: packets are packed up to this
-  bool pack_packets = true;    // false: one packet per frame
-  bool auto_playback = true;   // false: only `playback_stored` commands start a playback
-  int playback_priority = 7;   // 0..7: RadioFrame.priority of played-back frames
+  bool pack_packets = true;                    // false: one packet per frame
+  bool auto_playback = true;  // false: only `playback_stored` commands start a playback
+  int playback_priority = 7;  // 0..7: RadioFrame.priority of played-back frames
 
   // Parses and validates the mapping (ConfigError: file:line:col, key, expected). `scenario` is
   // the whole document, for the link.downlink.rate_bps fallback.
@@ -44,7 +44,7 @@ struct OnboardConfig {
 
 // What the modem tells its host (RadioStatus, direction downlink).
 struct RadioStatusView {
-  core::SimTimeNs valid_ns = 0;           // [ns] when the modem reported it
+  core::SimTimeNs valid_ns = 0;  // [ns] when the modem reported it
   bool silence = false;
   bool link_up = true;
   std::uint64_t queue_bytes = 0;           // [byte] payload octets waiting in the radio

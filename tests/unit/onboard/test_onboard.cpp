@@ -197,9 +197,9 @@ TEST(OnboardGrid, NavEvery100msGivesTenPacketsPerSecondAtExactInstantsWithConsec
     const core::SimTimeNs t = static_cast<core::SimTimeNs>(k + 1) * 100 * kMs;
     EXPECT_EQ(nav[k].count, k);
     EXPECT_EQ(nav[k].frame_at_ns, t);
-    EXPECT_NEAR(nav[k].onboard_ns, t, 30);        // CUC resolution 2^-24 s (±30 ns)
-    EXPECT_FLOAT_EQ(nav[k].values[0], t / 1e9);   // sampled at its instant (f32)
-    EXPECT_DOUBLE_EQ(nav[k].values[2], 10.0);     // i16, 5 cm steps
+    EXPECT_NEAR(nav[k].onboard_ns, t, 30);       // CUC resolution 2^-24 s (±30 ns)
+    EXPECT_FLOAT_EQ(nav[k].values[0], t / 1e9);  // sampled at its instant (f32)
+    EXPECT_DOUBLE_EQ(nav[k].values[2], 10.0);    // i16, 5 cm steps
     EXPECT_FALSE(nav[k].stored);
   }
   EXPECT_EQ(of_apid(o.packets, 0x011).size(), 6u);  // 300 ms grid up to 2 s
@@ -316,8 +316,7 @@ commands:
   for (std::size_t k = 0; k < stored.size(); ++k) {
     // Oldest first, original counts (10 .. 29) and sample times (1.1 .. 3.0 s).
     EXPECT_EQ(stored[k].count, 10 + k);
-    EXPECT_NEAR(stored[k].onboard_ns, 1100 * kMs + static_cast<core::SimTimeNs>(k) * 100 * kMs,
-                30);
+    EXPECT_NEAR(stored[k].onboard_ns, 1100 * kMs + static_cast<core::SimTimeNs>(k) * 100 * kMs, 30);
     // Leaves at 3.01 s + 50 ms·(k+1): budget 500 B/s · (t − 3.01 s) ≥ 25·(k+1).
     EXPECT_EQ(stored[k].frame_at_ns, 3010 * kMs + static_cast<core::SimTimeNs>(k + 1) * 50 * kMs);
   }
@@ -328,7 +327,8 @@ commands:
   EXPECT_EQ(bytes, 250u);
   EXPECT_EQ(o->bytes_played_back(), 500u);
   // Nothing at all went to the radio while it reported silence.
-  for (const DownlinkFrame& f : o.frames) EXPECT_FALSE(f.at_ns > 1000 * kMs && f.at_ns <= 3000 * kMs);
+  for (const DownlinkFrame& f : o.frames)
+    EXPECT_FALSE(f.at_ns > 1000 * kMs && f.at_ns <= 3000 * kMs);
   // Live packets are never held back by the playback: the nav stream continues at 3.1 s.
   EXPECT_EQ(of_apid(o.packets, 0x010, false)[10].frame_at_ns, 3100 * kMs);
 }
@@ -464,7 +464,7 @@ TEST(OnboardCommands, EchoIsTheAcceptedCommandWithTheHighestCounter) {
   ASSERT_EQ(echo.size(), 1u);
   EXPECT_EQ(echo[0].values, (std::vector<double>{7, 5, 0}));  // opcode, counter, stored packets
   for (int i = 0; i < 5; ++i) (void)enc.encode("heartbeat");  // counters 2..6 used by guidance
-  o->receive_uplink(1 * kS, command(enc, "clear_store"));    // counter 7
+  o->receive_uplink(1 * kS, command(enc, "clear_store"));     // counter 7
   o.run_steps(1 * kS, 2 * kS);
   echo = of_apid(o.packets, 0x030);
   ASSERT_EQ(echo.size(), 2u);
