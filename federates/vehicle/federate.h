@@ -58,8 +58,9 @@ class VehicleFederate final : public dds::Federate {
   // {"vehicle", "model", "t_s", "steps", "environment_samples_used", "demand_samples_used",
   //  "nav_from_sensors", "integrator": {accepted_steps, rejected_steps, forced_accepts,
   //  min_step_ns, max_step_ns, max_error_ratio}} and with telemetry "onboard": {frames_live,
-  //  frames_playback, store_packets, store_bytes, commands_accepted, commands_rejected,
-  //  rejections: {reason: n}, uplink_frames, other_consumer_packets, apids: {"0x010":
+  //  frames_playback, bytes_played_back, store_packets, store_bytes, commands_accepted,
+  //  commands_rejected, rejections: {reason: n}, uplink_frames, other_consumer_packets,
+  //  last_command_counter, apids: {"0x010":
   //  {generated, offered_live, stored, played_back, dropped_store, cleared}, ...}}
   std::string finish() override;
 
