@@ -1,6 +1,6 @@
 # Ground station (issue 8): pure core library skyfed_ground_core (state, archive, commanding, web
-# server, UDP bridge; no DDS) and the ground_web_demo test server. main.cpp / app/ (DDS) are the
-# integrator's and are added here when present.
+# server, UDP bridge; no DDS), the ground_web_demo test server and the federate (federate.cpp,
+# app/ for skyfed-ground).
 find_package(nlohmann_json REQUIRED)
 # Debian ships cpp-httplib compiled (libcpp-httplib.so) with a pkg-config file, no CMake package.
 find_package(PkgConfig REQUIRED)
@@ -19,6 +19,13 @@ set_target_properties(skyfed_ground_core PROPERTIES POSITION_INDEPENDENT_CODE ON
 
 add_executable(ground_web_demo demo/ground_web_demo.cpp)
 target_link_libraries(ground_web_demo PRIVATE skyfed_ground_core CLI11::CLI11)
+
+# The DDS side (docs/ground.md "The federate"): federate type "ground".
+add_library(skyfed_ground_federate STATIC federate.cpp)
+target_link_libraries(skyfed_ground_federate PUBLIC skyfed_ground_core skyfed_dds)
+# The stand-in telemetry source of the testfed executable (federates/testfed/telemetry_source.cpp)
+# encodes with skyfed_telemetry; skyfed_testfed itself links only skyfed_dds.
+target_link_libraries(skyfed_testfed PUBLIC skyfed_telemetry)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/CMakeLists.txt)
   add_subdirectory(app)

@@ -3,6 +3,7 @@
 
 #include <arpa/inet.h>
 
+#include <algorithm>
 #include <charconv>
 
 namespace skyfed::ground {
@@ -51,8 +52,41 @@ GroundSettings load_ground_settings(const core::ConfigNode& node) {
   if (node.is_null()) return s;
   node.allow_only({"http", "web_assets", "archive", "archive_batch_packets", "archive_batch_time",
                    "stale_factor", "los_timeout", "history_samples", "heartbeat_period",
-                   "command_verify_timeout", "udp_bridge"});
-  if (auto n = node.find("http")) s.http = host_port_at(*n, true);
+                   "command_verify_timeout", "udp_bridge", "web_update_hz", "plots",
+                   "commands"});
+  if (auto n = node.find("http")) {
+    if (n->is_scalar() && n->as_string() == "off") {
+      s.web = WebMode::kOff;
+    } else {
+      s.http = host_port_at(*n, true);
+      s.web = WebMode::kOn;
+    }
+  }
+  s.web_update_hz = node.get_double("web_update_hz", s.web_update_hz, 0.1, 1000.0);
+  if (auto n = node.find("plots")) {
+    if (!n->is_sequence()) n->fail("a list of parameter names");
+    for (const auto& p : n->items()) s.plots.push_back(p.as_string());
+  }
+  if (auto n = node.find("commands")) {
+    if (!n->is_sequence()) n->fail("a list of {at, command, args}");
+    for (const auto& c : n->items()) {
+      c.allow_only({"at", "command", "args"});
+      ScriptedCommand sc;
+      sc.at_ns = c.at("at").as_duration(0);
+      sc.name = c.at("command").as_string();
+      if (auto a = c.find("args")) {
+        if (!a->is_map() && !a->is_null()) a->fail("a mapping of argument names to values");
+        if (a->is_map())
+          for (const auto& [k, v] : a->entries()) sc.args.emplace_back(k, v.as_string());
+      }
+      sc.node = c;
+      s.commands.push_back(std::move(sc));
+    }
+    std::stable_sort(s.commands.begin(), s.commands.end(),
+                     [](const ScriptedCommand& a, const ScriptedCommand& b) {
+                       return a.at_ns < b.at_ns;
+                     });
+  }
   if (auto n = node.find("web_assets")) s.web_assets = n->as_string();
   s.archive_path = node.get_string("archive", s.archive_path);
   s.archive_batch_packets =

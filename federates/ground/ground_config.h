@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/config.h"
 #include "ground/ground_types.h"
@@ -28,8 +30,26 @@ struct UdpBridgeSettings {
   bool allow_non_loopback = false;       // both ends must be loopback unless true
 };
 
+// Whether the federate serves the web page: `http` given -> on, `http: off` -> off, absent ->
+// on in realtime pacing only (an afap run has nobody watching).
+enum class WebMode { kAuto, kOn, kOff };
+
+// One scripted operator command (`commands: [{at: 30s, command: hold_here, args: {}}]`),
+// submitted at the first ground step at or after `at_ns` exactly as an operator's would be.
+// Checked against the command dictionary by the federate (which has it), at `node`.
+struct ScriptedCommand {
+  SimTimeNs at_ns = 0;  // [ns] simulated time
+  std::string name;
+  std::vector<std::pair<std::string, std::string>> args;  // values as written
+  std::optional<core::ConfigNode> node;                   // for the error position
+};
+
 struct GroundSettings {
   HostPort http{"127.0.0.1", 8080};
+  WebMode web = WebMode::kAuto;
+  double web_update_hz = 10.0;     // [1/s wall time] at most this many page updates
+  std::vector<std::string> plots;  // parameters plotted when the page opens ("" : defaults)
+  std::vector<ScriptedCommand> commands;  // in time order (stable for equal times)
   std::string web_assets;  // "" : found at run time (see WebServer)
   std::string archive_path = "ground.sqlite";
   int archive_batch_packets = 200;

@@ -178,6 +178,7 @@ void register_test_federates() {
   register_radio_stub_federates();
   register_vehicle_stub();
   register_environment_stub();
+  register_telemetry_source();
 }
 
 }  // namespace skyfed::testfed

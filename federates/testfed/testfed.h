@@ -14,5 +14,8 @@ void register_radio_stub_federates();
 void register_vehicle_stub();
 // "environment_stub" (environment_stub.cpp): known density, wind and turbulence per vehicle.
 void register_environment_stub();
+// "telemetry_source" (telemetry_source.cpp): dictionary packets on RadioFrame.downlink.tx, for the
+// ground federate's tests.
+void register_telemetry_source();
 
 }  // namespace skyfed::testfed

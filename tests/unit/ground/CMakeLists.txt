@@ -10,3 +10,15 @@ target_compile_definitions(test_ground PRIVATE
 gtest_discover_tests(test_ground DISCOVERY_TIMEOUT 30)
 
 add_subdirectory(${SKYFED_SOURCE_DIR}/tests/e2e ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+
+# Browser test of the ground federate in a realtime federation run (docs/ground.md "The
+# federate"); SKYFED_GROUND_E2E_VEHICLE = real (the SPRITE vehicle's onboard telemetry) or standin.
+if(TARGET skyfed-ground)
+  set(SKYFED_GROUND_E2E_VEHICLE "standin" CACHE STRING "onboard side of e2e.ground_federation")
+  add_test(NAME e2e.ground_federation
+    COMMAND bash ${SKYFED_SOURCE_DIR}/tests/e2e/ground_federation.sh $<TARGET_FILE:skyfed>
+            ${SKYFED_GROUND_E2E_VEHICLE}
+    WORKING_DIRECTORY ${SKYFED_SOURCE_DIR})
+  set_tests_properties(e2e.ground_federation PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 240
+                       LABELS e2e RUN_SERIAL TRUE)
+endif()
