@@ -1,11 +1,13 @@
 // System tests of the guidance with SPRITE as separate federates over the link (issue 7 "What
 // must be shown"; docs/guidance.md "System tests with SPRITE"): skyfed-vehicle (SPRITE,
 // deploy/vehicles/sprite.yaml), skyfed-environment (5 m/s wind, light Dryden turbulence),
-// skyfed-guidance, skyfed-link and the scripted uplink stand-in, everything checked from the
-// recorded topics in run.sqlite. DDS domains 170-174.
+// skyfed-guidance, skyfed-link and the uplink sender (the scripted stand-in or skyfed-ground),
+// everything checked from the recorded topics in run.sqlite. DDS domains 170-174.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <vector>
 
@@ -39,6 +41,7 @@ struct RunSetup {
   std::string lost_link = "{enabled: false}";
   std::string link_silence;  // "" or a `silence:` list
   std::string uplink;        // "" or the stub's settings (publish: tx)
+  std::string ground;        // "" or the `ground:` section: skyfed-ground sends the uplink
   bool in_process = true;
 };
 
@@ -66,9 +69,9 @@ std::string scenario_text(const RunSetup& s) {
       "  environment: {period: 1}\n"
       "  guidance/sprite-1: {period: 5}\n"
       "  recorder: {period: 1}\n";
-  if (!s.uplink.empty())
-    y += "  link: {period: 1}\n"
-         "  guidance_uplink_stub/sprite-1: {period: 1}\n";
+  if (!s.uplink.empty() || !s.ground.empty()) y += "  link: {period: 1}\n";
+  if (!s.uplink.empty()) y += "  guidance_uplink_stub/sprite-1: {period: 1}\n";
+  if (!s.ground.empty()) y += "  ground/sprite-1: {period: 1}\n";
   y += "vehicles:\n"
        "  sprite-1:\n"
        "    model: " + src + "/deploy/vehicles/sprite.yaml\n"
@@ -85,15 +88,17 @@ std::string scenario_text(const RunSetup& s) {
        "guidance:\n"
        "  plan: plan.yaml\n"
        "  lost_link: " + s.lost_link + "\n";
-  if (!s.uplink.empty()) {
+  if (!s.ground.empty()) y += "ground: " + s.ground + "\n";
+  if (!s.uplink.empty() || !s.ground.empty()) {
     y += "link:\n"
          "  ground_station: {position_ned_m: [0, 0, 0]}\n"
          "  downlink: {rate_bps: 19200, overhead_bytes: 12, latency: 2ms}\n"
          "  uplink: {rate_bps: " + std::to_string(kUplinkRateBps) +
          ", overhead_bytes: " + std::to_string(kUplinkOverheadBytes) + ", latency: 150ms}\n";
     if (!s.link_silence.empty()) y += "  silence: " + s.link_silence + "\n";
-    y += "testing:\n"
-         "  guidance_uplink_stub/sprite-1:\n" + s.uplink;
+    if (!s.uplink.empty())
+      y += "testing:\n"
+           "  guidance_uplink_stub/sprite-1:\n" + s.uplink;
   }
   return y;
 }
@@ -272,6 +277,47 @@ const std::string kLegPlan =
     "    - {north_m: 1500, east_m: 0}\n"
     "  finish: hold\n";
 
+// The hold_here frame handed to the radio at `command_tx_ns` (the only tx frame valid then;
+// heartbeats are on whole seconds) is delivered after serialization + latency + propagation,
+// and guidance switches to hold in its first step at or after the delivery.
+void check_hold_over_link(const RunResult& r, long long command_tx_ns) {
+  const auto tx = samples(r.db(), "RadioFrame.uplink.tx");
+  const auto cmd = std::find_if(tx.begin(), tx.end(),
+                                [&](const auto& f) { return f.first == command_tx_ns; });
+  ASSERT_NE(cmd, tx.end()) << "no uplink tx frame valid at " << command_tx_ns;
+  const long long frame_id = cmd->second["frame_id"];
+  const long long bytes = cmd->second["payload_bytes"];
+
+  // Delivered by the link after serialization + latency (+ propagation, < 1 us here).
+  const auto rx = samples(r.db(), "RadioFrame.uplink.rx");
+  const auto del = std::find_if(rx.begin(), rx.end(),
+                                [&](const auto& f) { return f.second["frame_id"] == frame_id; });
+  ASSERT_NE(del, rx.end());
+  const long long delivery = del->first;
+  EXPECT_EQ(del->second["delivery_ns"].get<long long>(), delivery);
+  EXPECT_EQ(del->second["offered_ns"].get<long long>(), command_tx_ns);
+  const auto truth = by_time(samples(r.db(), "VehicleState"));
+  EXPECT_EQ(delivery, expected_delivery_ns(command_tx_ns, bytes, truth));
+  const long long serialization_ns =
+      ceil_div((bytes + kUplinkOverheadBytes) * 8 * kS, kUplinkRateBps);
+  EXPECT_GE(delivery - command_tx_ns, serialization_ns + kUplinkLatencyNs);
+  EXPECT_LT(delivery - command_tx_ns, serialization_ns + kUplinkLatencyNs + 1000);
+
+  // Guidance switches in its first step with t >= delivery; that step's status is valid 50 ms
+  // later. The status before says waypoint.
+  const auto status = by_time(samples(r.db(), "GuidanceStatus"));
+  const long long t_switch = first_guidance_step_at_or_after(delivery);
+  EXPECT_EQ(status.at(t_switch)["mode_name"], "waypoint");
+  EXPECT_EQ(status.at(t_switch + kGuidanceStepNs)["mode_name"], "hold");
+  EXPECT_EQ(status.rbegin()->second["mode_name"], "hold");
+  for (const auto& [t, j] : status)
+    if (t <= t_switch && t > 15 * kS) {
+      EXPECT_EQ(j["mode_name"], "waypoint") << t;
+    }
+  std::printf("hold: %lld B at %.3f s, serialization %.6f ms, delivery %.9f s, switch step %.3f s\n",
+              bytes, command_tx_ns / 1e9, serialization_ns / 1e6, delivery / 1e9, t_switch / 1e9);
+}
+
 TEST(GuidanceSystem, HoldCommandFromTheGroundTakesEffectOneLinkLatencyLater) {
   TempDir tmp("gncsys-hold");
   RunSetup s = setup("hold", 172, "40s");
@@ -295,65 +341,45 @@ TEST(GuidanceSystem, HoldCommandFromTheGroundTakesEffectOneLinkLatencyLater) {
     ASSERT_EQ(r2.status, 0) << read_text(r2.log);
     EXPECT_EQ(summary(r.dir)["digest"], summary(r2.dir)["digest"]);
   }
+  EXPECT_EQ(samples(r.db(), "RadioFrame.uplink.tx").size(), 41u);  // 40 heartbeats + hold_here
+  check_hold_over_link(r, 30'500 * kMs);
+}
 
-  // The command handed to the radio: valid (offered) at exactly 30.5 s.
-  const auto tx = samples(r.db(), "RadioFrame.uplink.tx");
-  ASSERT_EQ(tx.size(), 41u);  // 40 heartbeats + hold_here
-  const auto cmd = std::find_if(tx.begin(), tx.end(),
-                                [](const auto& f) { return f.first == 30'500 * kMs; });
-  ASSERT_NE(cmd, tx.end());
-  const long long frame_id = cmd->second["frame_id"];
-  const long long bytes = cmd->second["payload_bytes"];
-
-  // Delivered by the link after serialization + latency (+ propagation, < 1 us here).
-  const auto rx = samples(r.db(), "RadioFrame.uplink.rx");
-  const auto del = std::find_if(rx.begin(), rx.end(),
-                                [&](const auto& f) { return f.second["frame_id"] == frame_id; });
-  ASSERT_NE(del, rx.end());
-  const long long delivery = del->first;
-  EXPECT_EQ(del->second["delivery_ns"].get<long long>(), delivery);
-  EXPECT_EQ(del->second["offered_ns"].get<long long>(), 30'500 * kMs);
-  const auto truth = by_time(samples(r.db(), "VehicleState"));
-  EXPECT_EQ(delivery, expected_delivery_ns(30'500 * kMs, bytes, truth));
-  const long long serialization_ns = ceil_div((bytes + kUplinkOverheadBytes) * 8 * kS, kUplinkRateBps);
-  EXPECT_GE(delivery - 30'500 * kMs, serialization_ns + kUplinkLatencyNs);
-  EXPECT_LT(delivery - 30'500 * kMs, serialization_ns + kUplinkLatencyNs + 1000);
-
-  // Guidance switches in its first step with t >= delivery; that step's status is valid 50 ms
-  // later. The status before says waypoint.
-  const auto status = by_time(samples(r.db(), "GuidanceStatus"));
-  const long long t_switch = first_guidance_step_at_or_after(delivery);
-  EXPECT_EQ(status.at(t_switch)["mode_name"], "waypoint");
-  EXPECT_EQ(status.at(t_switch + kGuidanceStepNs)["mode_name"], "hold");
-  EXPECT_EQ(status.rbegin()->second["mode_name"], "hold");
-  for (const auto& [t, j] : status)
-    if (t <= t_switch && t > 15 * kS) EXPECT_EQ(j["mode_name"], "waypoint") << t;
-  std::printf("hold: %lld B, serialization %.6f ms, delivery %.9f s, switch step %.3f s\n", bytes,
-              serialization_ns / 1e6, delivery / 1e9, t_switch / 1e9);
+TEST(GuidanceSystem, HoldCommandFromSkyfedGroundScriptTakesEffectOneLinkLatencyLater) {
+  // The same with the ground federate (docs/ground.md) as the sender: a scripted command due
+  // at 30.5 s is submitted in the ground step starting then and sent valid at that step's end,
+  // 30.51 s (ground period 1 = 10 ms).
+  TempDir tmp("gncsys-ground");
+  RunSetup s = setup("ground", 172, "40s");
+  s.plan = kLegPlan;
+  s.lost_link = "{enabled: true, timeout: 20s, hold: 10s, then: return_home}";
+  s.ground = "{heartbeat_period: 1s, commands: [{at: 30500ms, command: hold_here}]}";
+  const RunResult r = run_scenario(tmp, s);
+  ASSERT_EQ(r.status, 0) << read_text(r.log);
+  check_hold_over_link(r, 30'510 * kMs);
 }
 
 // ---- 4. lost link ----
 
-TEST(GuidanceSystem, SixtySecondSilenceGivesHoldReturnHomeAndResumption) {
-  TempDir tmp("gncsys-lost");
-  RunSetup s = setup("lost", 173, "115s");
+RunSetup lost_link_setup(const std::string& tag) {
+  RunSetup s = setup(tag, 173, "115s");
   s.plan = kLegPlan;
   s.lost_link = "{enabled: true, timeout: 20s, hold: 10s, then: return_home, at_home: land, "
                 "on_uplink: resume}";
   // Uplink silenced from 40.5 s for 60 s: the heartbeat of 40 s is through (on air for about
   // 0.1 s), the ones from 41 s on wait in the radio's queue.
   s.link_silence = "[{from: 40500ms, for: 60s, direction: uplink}]";
-  s.uplink =
-      "    publish: tx\n"
-      "    heartbeat_period: 1s\n";
-  const RunResult r = run_scenario(tmp, s);
-  ASSERT_EQ(r.status, 0) << read_text(r.log);
+  return s;
+}
+
+// `heartbeat_40s_ns`: when the sender hands the 40 s heartbeat to the radio.
+void check_lost_link(const RunResult& r, long long heartbeat_40s_ns) {
   const auto truth = by_time(samples(r.db(), "VehicleState"));
   const auto tx = by_time(samples(r.db(), "RadioFrame.uplink.tx"));
   const auto rx = samples(r.db(), "RadioFrame.uplink.rx");
   const auto status = by_time(samples(r.db(), "GuidanceStatus"));
   const auto nav = by_time(samples(r.db(), "NavSolution"));
-  const long long bytes = tx.at(40 * kS)["payload_bytes"];
+  const long long bytes = tx.at(heartbeat_40s_ns)["payload_bytes"];
 
   // Last delivery before the silence: the heartbeat offered at 40 s.
   const long long silence_from = 40'500 * kMs, silence_until = 100'500 * kMs;
@@ -363,7 +389,7 @@ TEST(GuidanceSystem, SixtySecondSilenceGivesHoldReturnHomeAndResumption) {
     if (t >= silence_from + kS && first_after < 0) first_after = t;
     EXPECT_FALSE(t > silence_from + kS && t < silence_until) << "delivered inside the silence " << t;
   }
-  EXPECT_EQ(last_before, expected_delivery_ns(40 * kS, bytes, truth));
+  EXPECT_EQ(last_before, expected_delivery_ns(heartbeat_40s_ns, bytes, truth));
   // After the silence the queued heartbeats drain; the first starts when the window ends.
   EXPECT_EQ(first_after, expected_delivery_ns(silence_until, bytes, truth));
 
@@ -405,6 +431,27 @@ TEST(GuidanceSystem, SixtySecondSilenceGivesHoldReturnHomeAndResumption) {
   std::printf("lost link: last rx %.9f s, lost %.2f s, return %.2f s, first rx %.9f s, resume %.2f s,"
               " hold overshoot %.1f m\n", last_before / 1e9, (t_lost + dt) / 1e9,
               (t_return + dt) / 1e9, first_after / 1e9, (t_resume + dt) / 1e9, max_overshoot_m);
+}
+
+TEST(GuidanceSystem, SixtySecondSilenceGivesHoldReturnHomeAndResumption) {
+  TempDir tmp("gncsys-lost");
+  RunSetup s = lost_link_setup("lost");
+  s.uplink =
+      "    publish: tx\n"
+      "    heartbeat_period: 1s\n";
+  const RunResult r = run_scenario(tmp, s);
+  ASSERT_EQ(r.status, 0) << read_text(r.log);
+  check_lost_link(r, 40 * kS);
+}
+
+TEST(GuidanceSystem, SixtySecondSilenceWithSkyfedGroundHeartbeats) {
+  // The ground federate's heartbeats (1 s grid, sent valid at the end of its step: k s + 10 ms).
+  TempDir tmp("gncsys-lost-ground");
+  RunSetup s = lost_link_setup("lost-ground");
+  s.ground = "{heartbeat_period: 1s}";
+  const RunResult r = run_scenario(tmp, s);
+  ASSERT_EQ(r.status, 0) << read_text(r.log);
+  check_lost_link(r, 40'010 * kMs);
 }
 
 // ---- 5. take-off, survey, return home, land ----
