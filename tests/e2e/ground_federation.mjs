@@ -4,7 +4,7 @@
 // page in headless Debian Chromium (playwright-core) and checks: plots advance, the silence shows
 // LOS then AOS, hold_here sent from the page is accepted and guidance/mode = hold (3) arrives in
 // telemetry; saves a screenshot. --vehicle real: the SPRITE vehicle federate's onboard telemetry;
-// --vehicle standin: telemetry_source + guidance_point_mass (the default while the former is absent).
+// --vehicle standin: telemetry_source + guidance_point_mass (needs only skyfed-testfed).
 import { spawn } from "node:child_process";
 import { mkdtempSync, rmSync, mkdirSync, writeFileSync, readFileSync, existsSync } from "node:fs";
 import { tmpdir } from "node:os";
@@ -37,9 +37,10 @@ function scenarioText() {
   const onboard = vehicleKind === "real"
     ? { federates: "  vehicle/sprite-1: {period: 1}\n  environment: {period: 1}\n",
         vehicle: `    model: ${root}/deploy/vehicles/sprite.yaml\n`,
-        extra: "environment:\n  atmosphere: {model: isa1976}\n  wind: {steady_ned_mps: [2, 0, 0]}\n" }
+        extra: "environment:\n  atmosphere: {model: isa1976}\n  wind: {steady_ned_mps: [2, 0, 0]}\n",
+        down_m: -10 }  // SPRITE starts in the hover at 10 m (as deploy/scenarios/default.yaml)
     : { federates: "  telemetry_source/sprite-1: {period: 1}\n  guidance_point_mass/sprite-1: {period: 1}\n",
-        vehicle: "", extra: "" };
+        vehicle: "", extra: "", down_m: 0 };
   return `name: ground-e2e
 seed: 8
 federation:
@@ -55,7 +56,7 @@ ${onboard.federates}  guidance/sprite-1: {period: 1}
   recorder: {period: 1}
 vehicles:
   sprite-1:
-${onboard.vehicle}    initial: {position_ned_m: [0, 0, 0], attitude_deg: [0, 0, 0], velocity_body_mps: [0, 0, 0]}
+${onboard.vehicle}    initial: {position_ned_m: [0, 0, ${onboard.down_m}], attitude_deg: [0, 0, 0], velocity_body_mps: [0, 0, 0]}
 telemetry:
   dictionary: ${root}/deploy/telemetry/sprite.yaml
   key_file: ${root}/deploy/keys/demo.key

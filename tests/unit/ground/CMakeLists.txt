@@ -14,7 +14,13 @@ add_subdirectory(${SKYFED_SOURCE_DIR}/tests/e2e ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 # Browser test of the ground federate in a realtime federation run (docs/ground.md "The
 # federate"); SKYFED_GROUND_E2E_VEHICLE = real (the SPRITE vehicle's onboard telemetry) or standin.
 if(TARGET skyfed-ground)
-  set(SKYFED_GROUND_E2E_VEHICLE "standin" CACHE STRING "onboard side of e2e.ground_federation")
+  if(TARGET skyfed-vehicle)
+    set(skyfed_ground_e2e_default real)
+  else()
+    set(skyfed_ground_e2e_default standin)
+  endif()
+  set(SKYFED_GROUND_E2E_VEHICLE ${skyfed_ground_e2e_default} CACHE STRING
+      "onboard side of e2e.ground_federation: real (SPRITE vehicle) or standin")
   add_test(NAME e2e.ground_federation
     COMMAND bash ${SKYFED_SOURCE_DIR}/tests/e2e/ground_federation.sh $<TARGET_FILE:skyfed>
             ${SKYFED_GROUND_E2E_VEHICLE}
