@@ -27,7 +27,7 @@
 namespace skyfed::ground {
 namespace {
 
-constexpr std::size_t kMaxVehicleName = 63;     // RadioFrame.vehicle is string<64>
+constexpr std::size_t kMaxVehicleName = 63;      // RadioFrame.vehicle is string<64>
 constexpr std::size_t kCommandHistory = 100000;  // kept in memory, for the statistics
 constexpr double kRadToDeg = 57.29577951308232;
 
@@ -41,8 +41,9 @@ std::string vehicle_of(const dds::FederateConfig& cfg) {
   const core::ConfigNode vehicles = cfg.scenario.at("vehicles");
   const auto entries = vehicles.entries();
   if (entries.size() != 1)
-    cfg.scenario.at("federates").at(cfg.name).fail(
-        "'ground/<vehicle>' when `vehicles:` does not have exactly one entry");
+    cfg.scenario.at("federates")
+        .at(cfg.name)
+        .fail("'ground/<vehicle>' when `vehicles:` does not have exactly one entry");
   return entries.front().first;
 }
 
@@ -76,8 +77,8 @@ class GroundFederate : public dds::Federate {
     log_ = cfg.log;
     vehicle_ = vehicle_of(cfg);
     const auto section = cfg.scenario.find("ground");
-    settings_ = load_ground_settings(section ? *section
-                                             : core::ConfigNode::load_string("{}", cfg.scenario.file()));
+    settings_ = load_ground_settings(
+        section ? *section : core::ConfigNode::load_string("{}", cfg.scenario.file()));
     files_ = load_telemetry_files(cfg.scenario);
     const telemetry::Dictionary& dict = files_->dictionary;
     CommandDictionary commands = command_dictionary(dict);
@@ -113,15 +114,13 @@ class GroundFederate : public dds::Federate {
                                settings_.archive_batch_time_ns};
     station_.emplace(std::move(gc));
     encoder_.emplace(dict, files_->key, 1);
-    station_->commander().set_sink(
-        make_telecommand_sink(*encoder_, [this](std::vector<std::uint8_t> bytes) {
-          send_uplink(std::move(bytes));
-        }));
+    station_->commander().set_sink(make_telecommand_sink(
+        *encoder_, [this](std::vector<std::uint8_t> bytes) { send_uplink(std::move(bytes)); }));
 
     if (settings_.udp_bridge.enabled) {
-      bridge_ = std::make_unique<UdpBridge>(
-          settings_.udp_bridge,
-          [this](const OperatorCommand& c) { return station_->commander().submit(c); });
+      bridge_ = std::make_unique<UdpBridge>(settings_.udp_bridge, [this](const OperatorCommand& c) {
+        return station_->commander().submit(c);
+      });
       log_->info("ground: UDP bridge forwards to {}:{}, listens on {}:{}",
                  settings_.udp_bridge.forward.host, settings_.udp_bridge.forward.port,
                  settings_.udp_bridge.listen.host, bridge_->listen_port());
@@ -129,7 +128,8 @@ class GroundFederate : public dds::Federate {
     const bool realtime = cfg.federation.pacing == core::Pacing::kRealtime;
     if (settings_.web == WebMode::kOn || (settings_.web == WebMode::kAuto && realtime))
       start_web(dict, commands, cfg);
-    web_interval_ = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / settings_.web_update_hz));
+    web_interval_ =
+        std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / settings_.web_update_hz));
     log_->info("ground '{}': dictionary '{}', archive {}, {} scripted commands, web {}", vehicle_,
                dict.name(), archive_path_, settings_.commands.size(), web_ ? "on" : "off");
   }
@@ -254,7 +254,7 @@ class GroundFederate : public dds::Federate {
       for (const char* p : {"body/altitude_m", "guidance/mode", "body/phi_rad"})
         if (has_property(dict, p)) wc.default_plots.push_back(p);
     if (has_property(dict, "body/x_m")) {  // the SPRITE dictionary's names (docs/ground.md)
-      wc.track = {"body/x_m",      "body/y_m",        "body/altitude_m", "body/phi_rad",
+      wc.track = {"body/x_m",       "body/y_m",     "body/altitude_m", "body/phi_rad",
                   "body/theta_rad", "body/psi_rad", kRadToDeg};
     }
     web_ = std::make_unique<WebServer>(wc);
@@ -354,8 +354,8 @@ class GroundFederate : public dds::Federate {
 }  // namespace
 
 void register_ground_federate() {
-  dds::register_federate_type("ground", [] { return std::make_unique<GroundFederate>(); },
-                              "skyfed-ground");
+  dds::register_federate_type(
+      "ground", [] { return std::make_unique<GroundFederate>(); }, "skyfed-ground");
 }
 
 }  // namespace skyfed::ground

@@ -52,8 +52,7 @@ GroundSettings load_ground_settings(const core::ConfigNode& node) {
   if (node.is_null()) return s;
   node.allow_only({"http", "web_assets", "archive", "archive_batch_packets", "archive_batch_time",
                    "stale_factor", "los_timeout", "history_samples", "heartbeat_period",
-                   "command_verify_timeout", "udp_bridge", "web_update_hz", "plots",
-                   "commands"});
+                   "command_verify_timeout", "udp_bridge", "web_update_hz", "plots", "commands"});
   if (auto n = node.find("http")) {
     if (n->is_scalar() && n->as_string() == "off") {
       s.web = WebMode::kOff;
@@ -82,10 +81,9 @@ GroundSettings load_ground_settings(const core::ConfigNode& node) {
       sc.node = c;
       s.commands.push_back(std::move(sc));
     }
-    std::stable_sort(s.commands.begin(), s.commands.end(),
-                     [](const ScriptedCommand& a, const ScriptedCommand& b) {
-                       return a.at_ns < b.at_ns;
-                     });
+    std::stable_sort(
+        s.commands.begin(), s.commands.end(),
+        [](const ScriptedCommand& a, const ScriptedCommand& b) { return a.at_ns < b.at_ns; });
   }
   if (auto n = node.find("web_assets")) s.web_assets = n->as_string();
   s.archive_path = node.get_string("archive", s.archive_path);

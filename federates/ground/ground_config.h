@@ -47,10 +47,10 @@ struct ScriptedCommand {
 struct GroundSettings {
   HostPort http{"127.0.0.1", 8080};
   WebMode web = WebMode::kAuto;
-  double web_update_hz = 10.0;     // [1/s wall time] at most this many page updates
-  std::vector<std::string> plots;  // parameters plotted when the page opens ("" : defaults)
+  double web_update_hz = 10.0;            // [1/s wall time] at most this many page updates
+  std::vector<std::string> plots;         // parameters plotted when the page opens ("" : defaults)
   std::vector<ScriptedCommand> commands;  // in time order (stable for equal times)
-  std::string web_assets;  // "" : found at run time (see WebServer)
+  std::string web_assets;                 // "" : found at run time (see WebServer)
   std::string archive_path = "ground.sqlite";
   int archive_batch_packets = 200;
   SimTimeNs archive_batch_time_ns = core::kNsPerS;  // [ns]

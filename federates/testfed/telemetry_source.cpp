@@ -68,8 +68,7 @@ class TelemetrySource : public dds::Federate {
           x.at_ns = i.at("at").as_duration(1);
           x.truncated = i.at("kind").as_enum({"garbage", "truncated"}) == "truncated";
           x.bytes = static_cast<std::size_t>(i.get_int("bytes", 40, 1, 4096));
-          const std::string packet =
-              i.get_string("packet", dictionary_->packets().front().name);
+          const std::string packet = i.get_string("packet", dictionary_->packets().front().name);
           x.spec = dictionary_->find_packet(packet);
           if (!x.spec) i.at("packet").fail("a packet name of the dictionary");
           injections_.emplace(x.at_ns, x);
@@ -81,7 +80,8 @@ class TelemetrySource : public dds::Federate {
       for (const auto& spec : dictionary_->packets()) streams_.push_back({&spec});
     garbage_rng_.emplace(cfg.federation.seed, "telemetry_source/" + vehicle_ + "/garbage");
     if (echo) {
-      receiver_.emplace(*dictionary_, telemetry::HmacKey::load_file(t.at("key_file").as_existing_path()));
+      receiver_.emplace(*dictionary_,
+                        telemetry::HmacKey::load_file(t.at("key_file").as_existing_path()));
       uplink_in_ = &ports.events<msg::RadioFrame>(dds::topic::kUplinkRx);
     }
     nav_in_ = &ports.input<msg::NavSolution>(dds::topic::kNavSolution);
@@ -248,9 +248,8 @@ class TelemetrySource : public dds::Federate {
 }  // namespace
 
 void register_telemetry_source() {
-  dds::register_federate_type("telemetry_source",
-                              [] { return std::make_unique<TelemetrySource>(); },
-                              "skyfed-testfed");
+  dds::register_federate_type(
+      "telemetry_source", [] { return std::make_unique<TelemetrySource>(); }, "skyfed-testfed");
 }
 
 }  // namespace skyfed::testfed

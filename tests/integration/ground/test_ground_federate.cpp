@@ -33,7 +33,7 @@ struct Scenario {
   std::string duration = "20s";
   std::string loss = "{model: none}";
   std::string ground = "  archive_batch_packets: 50\n";  // the ground: section body
-  std::string source;                                      // telemetry_source settings body
+  std::string source;                                    // telemetry_source settings body
   bool guidance = false;
 
   std::string text() const {
@@ -42,9 +42,13 @@ struct Scenario {
         "name: gndfed\n"
         "seed: 3\n"
         "federation:\n"
-        "  domain: " + std::to_string(domain) + "\n"
+        "  domain: " +
+        std::to_string(domain) +
+        "\n"
         "  step: 10ms\n"
-        "  duration: " + duration + "\n"
+        "  duration: " +
+        duration +
+        "\n"
         "  pacing: afap\n"
         "  join_timeout: 30s\n"
         "federates:\n"
@@ -57,12 +61,19 @@ struct Scenario {
     t += "vehicles:\n"
          "  sprite-1: {initial: {position_ned_m: [0, 0, -10]}}\n"
          "telemetry:\n"
-         "  dictionary: " + src + "/deploy/telemetry/sprite.yaml\n"
-         "  key_file: " + src + "/deploy/keys/demo.key\n"
+         "  dictionary: " +
+         src +
+         "/deploy/telemetry/sprite.yaml\n"
+         "  key_file: " +
+         src +
+         "/deploy/keys/demo.key\n"
          "link:\n"
-         "  downlink: {rate_bps: 19200, overhead_bytes: 12, latency: 2ms, loss: " + loss + "}\n"
+         "  downlink: {rate_bps: 19200, overhead_bytes: 12, latency: 2ms, loss: " +
+         loss +
+         "}\n"
          "  uplink: {rate_bps: 2400, overhead_bytes: 12, latency: 2ms}\n"
-         "ground:\n" + ground;
+         "ground:\n" +
+         ground;
     if (guidance) t += "guidance:\n  plan: plan.yaml\n  lost_link: {enabled: false}\n";
     if (!source.empty()) t += "testing:\n  telemetry_source/sprite-1:\n" + source;
     return t;
@@ -85,7 +96,8 @@ struct GroundRun {
   nlohmann::json ground() const { return summary(dir)["federates"]["ground"]["stats"]; }
 };
 
-GroundRun run_scenario(const TempDir& tmp, const std::string& tag, const Scenario& s, bool in_process) {
+GroundRun run_scenario(const TempDir& tmp, const std::string& tag, const Scenario& s,
+                       bool in_process) {
   tmp.file("plan.yaml", kPlan);
   const auto file = tmp.file(tag + ".yaml", s.text());
   GroundRun r{tmp.path() + "/" + tag, tmp.path() + "/" + tag + ".log"};
@@ -143,7 +155,8 @@ TEST(GroundFederate, ArchiveHoldsEveryDeliveredPacketAndEverySequenceIsAccounted
   for (const auto& [apid, sent] : tx) {
     const auto& got = rx.at(apid);
     rx_total += static_cast<long long>(got.size());
-    // The archive holds exactly the delivered packets (14-bit sequence count = stream index in runs this short).
+    // The archive holds exactly the delivered packets (14-bit sequence count = stream index in runs
+    // this short).
     EXPECT_EQ(archived.at(apid), got) << "apid " << apid;
     long long lost_inside = 0;
     for (long long n = *got.begin(); n <= *got.rbegin(); ++n) lost_inside += got.count(n) == 0;
@@ -155,7 +168,8 @@ TEST(GroundFederate, ArchiveHoldsEveryDeliveredPacketAndEverySequenceIsAccounted
       EXPECT_EQ(st["archived"], static_cast<long long>(got.size())) << name;
       EXPECT_EQ(st["missing"], lost_inside) << name;
       EXPECT_EQ(st["received_realtime"].get<long long>() + st["missing"].get<long long>(),
-                *got.rbegin() - *got.begin() + 1) << name;
+                *got.rbegin() - *got.begin() + 1)
+          << name;
     }
   }
   EXPECT_GE(lost_total, 5);  // the loss model did drop frames inside the streams (11 with seed 3)
@@ -248,8 +262,9 @@ TEST(GroundFederate, ScriptedCommandReachesGuidanceAuthenticated) {
   const GroundRun r = run_scenario(tmp, "command", s, true);
   ASSERT_EQ(r.status, 0) << read_text(r.log);
   std::map<long long, std::string> mode;
-  for (const auto& row : query(r.db(), "SELECT valid_ns, json_extract(json, '$.mode_name') FROM "
-                                       "samples WHERE topic='GuidanceStatus' ORDER BY valid_ns")) {
+  for (const auto& row : query(r.db(),
+                               "SELECT valid_ns, json_extract(json, '$.mode_name') FROM "
+                               "samples WHERE topic='GuidanceStatus' ORDER BY valid_ns")) {
     const auto bar = row.find('|');
     mode[std::stoll(row.substr(0, bar))] = row.substr(bar + 1);
   }
@@ -258,16 +273,17 @@ TEST(GroundFederate, ScriptedCommandReachesGuidanceAuthenticated) {
   EXPECT_EQ(mode.at(25'000 * kMs), "hold");
   const auto gs = summary(r.dir)["federates"]["guidance/sprite-1"]["stats"];
   const auto g = r.ground();
-  const long long uplink_rx = query_int(
-      r.db(), "SELECT COUNT(*) FROM samples WHERE topic='RadioFrame.uplink.rx'");
+  const long long uplink_rx =
+      query_int(r.db(), "SELECT COUNT(*) FROM samples WHERE topic='RadioFrame.uplink.rx'");
   EXPECT_EQ(gs["rejected"], 0) << gs;
   EXPECT_EQ(gs["accepted"], uplink_rx);  // every delivered telecommand verified
   EXPECT_EQ(g["uplink_frames"], g["commands"]["heartbeats_sent"].get<long long>() + 1);
   EXPECT_EQ(g["commands"]["scripted"], 1);
   EXPECT_EQ(g["commands"]["commands_sent"], 1);
   EXPECT_EQ(g["commands"]["commands_accepted"], 1) << g;
-  const auto history = query(r.archive(), "SELECT state FROM commands WHERE name='hold_here' "
-                                          "ORDER BY rowid");
+  const auto history = query(r.archive(),
+                             "SELECT state FROM commands WHERE name='hold_here' "
+                             "ORDER BY rowid");
   EXPECT_EQ(history, (std::vector<std::string>{"queued", "sent", "accepted"}));
 }
 
@@ -282,7 +298,8 @@ TEST(GroundFederate, BadGroundSectionIsRejectedWithItsPosition) {
   EXPECT_NE(cmd_log.find("badcmd.yaml:"), std::string::npos) << cmd_log;
   EXPECT_NE(cmd_log.find("ground.commands[0].command: expected a command the dictionary accepts "
                          "(unknown command 'hold_there'"),
-            std::string::npos) << cmd_log;
+            std::string::npos)
+      << cmd_log;
   s.ground = "  los_timout: 2s\n";
   const auto bad_key = tmp.file("badkey.yaml", s.text());
   EXPECT_EQ(run_skyfed({"validate", bad_key}, tmp.path() + "/key.log", 60s), 2);
