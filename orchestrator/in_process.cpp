@@ -75,6 +75,7 @@ RunResult run_in_process(const core::FederationConfig& fed, const core::ConfigNo
   std::uint64_t k = 0;
   auto last_progress = Clock::now();
   std::string failure;
+  std::string end_request;  // first federate's request to end the run ("name: why")
   auto step_all = [&](std::uint64_t step, bool final_step) {
     for (auto& s : slots) {
       if (final_step ? !s.federate->wants_final_step()
@@ -95,6 +96,10 @@ RunResult run_in_process(const core::FederationConfig& fed, const core::ConfigNo
       }
       s.ports->set_step(nullptr);
       ++result.federates[s.entry->name].steps;
+      if (std::string notice = s.federate->take_notice(); !notice.empty() && progress)
+        progress("\n" + s.entry->name + ": " + notice);
+      std::string end = s.federate->end_request();
+      if (!end.empty() && end_request.empty()) end_request = s.entry->name + ": " + end;
     }
     return true;
   };
@@ -109,14 +114,18 @@ RunResult run_in_process(const core::FederationConfig& fed, const core::ConfigNo
     }
     if (!(ok = step_all(k, false))) break;
     ++k;
+    if (!end_request.empty()) break;
     if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
       last_progress = Clock::now();
-      const double sim = core::to_seconds(static_cast<std::int64_t>(k) * fed.step_ns);
-      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
-      char line[200];
-      std::snprintf(line, sizeof line, "t=%8.2fs of %.0fs  %6.1fx real time  running (in-process)",
-                    sim, core::to_seconds(fed.duration_ns), wall > 0 ? sim / wall : 0.0);
-      progress(line);
+      std::map<std::string, std::string> statuses;
+      for (const auto& s : slots) {
+        std::string text = s.federate->status_text();
+        if (text.size() > 95) text.resize(95);
+        statuses[s.entry->name] = text;
+      }
+      progress(progress_line(static_cast<std::int64_t>(k) * fed.step_ns, fed.duration_ns,
+                             std::chrono::duration<double>(Clock::now() - run_start).count(),
+                             "running (in-process)", statuses));
     }
   }
   result.running_wall_s = std::chrono::duration<double>(Clock::now() - run_start).count();
@@ -142,6 +151,9 @@ RunResult run_in_process(const core::FederationConfig& fed, const core::ConfigNo
   if (!ok) {
     result.outcome = "aborted";
     result.reason = failure;
+  } else if (k < total && !end_request.empty()) {
+    result.outcome = "completed";
+    result.reason = end_request;
   } else if (k < total) {
     result.outcome = "stopped";
     result.reason = "interrupted by signal";

@@ -1,5 +1,6 @@
 // The `skyfed` command: run, orchestrate, validate, control, report (DESIGN.md "Runs").
 #include <CLI/CLI.hpp>
+#include <sys/ioctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,8 @@
 #include <iostream>
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
+
+#include <nlohmann/json.hpp>
 
 #include "core/bundle.h"
 #include "core/log.h"
@@ -69,6 +72,59 @@ void write_versions(const std::string& run_dir, const core::FederationConfig& fe
       << ",\n  \"compiler\": \"" << __VERSION__ << "\"\n}\n";
 }
 
+// The mission's radio and ground picture from the federates' finish() statistics, when the run
+// had them (link, onboard telemetry, ground, guidance): what a user checks first after a run.
+void print_mission_summary(const orchestrator::RunResult& r) {
+  for (const auto& [name, f] : r.federates) {
+    const auto j = nlohmann::json::parse(f.stats_json, nullptr, false);
+    if (!j.is_object()) continue;
+    const std::string type = name.substr(0, name.find('/'));
+    if (type == "link" && j.contains("vehicles")) {
+      for (const auto& [vehicle, dirs] : j["vehicles"].items())
+        for (const char* d : {"downlink", "uplink"}) {
+          if (!dirs.contains(d)) continue;
+          const auto& s = dirs[d];
+          std::cerr << "  " << d << " (" << vehicle << "): " << s.value("offered_frames", 0)
+                    << " frames offered, " << s.value("delivered_frames", 0) << " delivered, "
+                    << s.value("dropped_frames", 0) << " dropped, "
+                    << s.value("queued_frames", 0) + s.value("in_flight_frames", 0)
+                    << " still queued\n";
+        }
+    }
+    if (type == "vehicle" && j.contains("onboard")) {
+      const auto& o = j["onboard"];
+      std::uint64_t stored = 0, dropped = 0;
+      if (o.contains("apids"))
+        for (const auto& [apid, a] : o["apids"].items()) {
+          stored += a.value("stored", 0ull);
+          dropped += a.value("dropped_store", 0ull);
+        }
+      std::cerr << "  onboard (" << name << "): " << stored << " packets stored during silence, "
+                << o.value("frames_playback", 0) << " frames played back, " << dropped
+                << " dropped from the store, " << o.value("store_packets", 0) << " left\n";
+    }
+    if (type == "ground" && j.contains("packets")) {
+      std::int64_t missing = 0, stored = 0;
+      for (const auto& [packet, p] : j["packets"].items()) {
+        missing += p.value("missing", 0ll);
+        stored += p.value("received_stored", 0ll);
+      }
+      std::cerr << "  ground: " << j.value("packets_received", 0) << " packets received ("
+                << stored << " played back), " << missing << " missing, LOS "
+                << j.value("los_count", 0) << "x";
+      if (j.contains("events")) {
+        std::cerr << ", events:";
+        for (const auto& [kind, n] : j["events"].items()) std::cerr << " " << kind << " " << n;
+      }
+      std::cerr << "\n";
+    }
+    if (type == "guidance" && j.contains("final_mode"))
+      std::cerr << "  " << name << ": final mode " << j["final_mode"].get<std::string>() << ", "
+                << j.value("accepted", 0) << " uplink commands accepted, "
+                << j.value("rejected", 0) << " rejected\n";
+  }
+}
+
 void print_summary(const orchestrator::RunResult& r, const std::string& run_dir) {
   std::cerr << "\n" << r.scenario << ": " << r.outcome;
   if (!r.reason.empty()) std::cerr << " (" << r.reason << ")";
@@ -76,6 +132,7 @@ void print_summary(const orchestrator::RunResult& r, const std::string& run_dir)
             << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0) << "x real time), "
             << r.steps_completed << "/" << r.steps_total << " steps\n";
   if (r.overruns) std::cerr << "  overruns: " << r.overruns << " (max " << r.max_late_ms << " ms late)\n";
+  print_mission_summary(r);
   std::cerr << "  digest " << orchestrator::hex64(r.overall_digest()) << "\n";
   for (const auto& [name, f] : r.federates) {
     std::cerr << "    " << name << " " << orchestrator::hex64(f.digest) << " (" << f.samples
@@ -87,6 +144,10 @@ void print_summary(const orchestrator::RunResult& r, const std::string& run_dir)
   std::cerr << "  run directory: " << run_dir << "  (summary.json, run.sqlite, logs/)\n";
 }
 
+int report_command(const std::string& run_dir, const std::string& out);
+bool g_report_after_run = false;  // skyfed run --report
+int g_domain_override = -1;       // skyfed run --domain N
+
 int run_command(const std::string& scenario_path, std::string out_dir, bool in_process,
                 bool spawn, int pacing_override, double speed, bool quiet,
                 const std::string& iface, const std::vector<std::string>& peers) {
@@ -96,6 +157,7 @@ int run_command(const std::string& scenario_path, std::string out_dir, bool in_p
   if (pacing_override == 1) fed.pacing = core::Pacing::kAfap;
   if (pacing_override == 2) fed.pacing = core::Pacing::kRealtime;
   if (speed > 0) fed.speed = speed;
+  if (g_domain_override >= 0) fed.domain = g_domain_override;
   core::ScenarioBundle bundle;
   try {
     bundle = core::collect_bundle(scenario_path);
@@ -116,10 +178,22 @@ int run_command(const std::string& scenario_path, std::string out_dir, bool in_p
   const bool tty = ::isatty(STDERR_FILENO);
   if (!quiet)
     progress = [tty](const std::string& line) {
-      if (tty)
-        std::cerr << "\r" << line << "   " << std::flush;
-      else
-        std::cerr << line << "\n";
+      const bool notice = !line.empty() && line[0] == '\n';
+      const std::string text = notice ? line.substr(1) : line;
+      if (!tty) {
+        std::cerr << text << "\n";
+        return;
+      }
+      // A notice stays on its own line; the progress line is redrawn in place, cut to the
+      // terminal's width so that the carriage return lands on its first column.
+      if (notice) {
+        std::cerr << "\r\033[K" << text << "\n" << std::flush;
+        return;
+      }
+      struct winsize ws {};
+      std::size_t width = 100;
+      if (::ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10) width = ws.ws_col - 1;
+      std::cerr << "\r\033[K" << text.substr(0, width) << std::flush;
     };
   orchestrator::RunResult result;
   if (in_process) {
@@ -135,6 +209,10 @@ int run_command(const std::string& scenario_path, std::string out_dir, bool in_p
   if (tty && !quiet) std::cerr << "\n";
   orchestrator::write_summary(result, out_dir + "/summary.json");
   if (!quiet) print_summary(result, out_dir);
+  if (g_report_after_run) {
+    const int status = report_command(out_dir, "");
+    if (status != 0) std::cerr << "  the report failed (exit status " << status << ")\n";
+  }
   return result.exit_code();
 }
 
@@ -243,6 +321,11 @@ int main(int argc, char** argv) {
   run->add_flag("--afap", afap, "as fast as possible (overrides the scenario)");
   run->add_option("--speed", speed, "speed factor for realtime pacing");
   run->add_flag("--quiet", quiet, "no progress line or summary");
+  run->add_option("--domain", g_domain_override,
+                  "DDS domain id instead of the scenario's federation.domain (two runs at once)")
+      ->check(CLI::Range(0, 232));
+  run->add_flag("--report", g_report_after_run,
+                "write the HTML report (skyfed report) into RUN_DIR/report at the end");
 
   auto* orch = app.add_subcommand("orchestrate", "orchestrator only; federates start elsewhere");
   orch->add_option("scenario", scenario, "scenario YAML")->required();

@@ -44,6 +44,7 @@ struct Member {
   std::int64_t period = 1;
   bool wants_final = false;
   std::map<std::string, std::uint64_t> counts;  // cumulative per topic, from its dones
+  std::string status;                           // its latest status text (progress line)
 };
 
 }  // namespace
@@ -461,6 +462,7 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
   const auto run_wall_start = Clock::now();
   std::uint64_t k = 0;
   std::string stop_reason;
+  std::string end_request;  // first federate's request to end the run ("name: why")
   bool aborted = false;
 
   auto wait_dones = [&](std::uint64_t step, bool final_step) -> bool {
@@ -471,17 +473,25 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
     }
     auto deadline = Clock::now() + std::chrono::nanoseconds(fed.step_deadline_ns);
     while (!waiting.empty()) {
-      auto d = done_r->next(std::chrono::duration_cast<std::chrono::nanoseconds>(
-          std::min<Clock::duration>(deadline - Clock::now(), 50ms)));
-      if (d) {
-        const std::string n = d->name().to_string();
-        if (d->step() == step && waiting.count(n) && is_member_token(n, d->token())) {
+      // One wake-up when all the awaited dones are in (or at 50 ms to look for lost federates).
+      auto dones = done_r->take_at_least(
+          waiting.size(), std::chrono::duration_cast<std::chrono::nanoseconds>(
+                              std::min<Clock::duration>(deadline - Clock::now(), 50ms)));
+      for (const auto& d : dones) {
+        const std::string n = d.name().to_string();
+        if (d.step() == step && waiting.count(n) && is_member_token(n, d.token())) {
           auto& m = members[n];
-          for (const auto& wc : d->counts()) m.counts[wc.topic().to_string()] = wc.count();
+          for (const auto& wc : d.counts()) m.counts[wc.topic().to_string()] = wc.count();
+          if (d.status_changed()) m.status = d.status().to_string();
+          if (!d.notice().to_string().empty()) {
+            log->info("{}: {}", n, d.notice().to_string());
+          }
+          if (!d.end_request().to_string().empty() && end_request.empty())
+            end_request = n + ": " + d.end_request().to_string();
           waiting.erase(n);
         }
-        continue;
       }
+      if (!dones.empty() && (waiting.empty() || Clock::now() < deadline)) continue;
       if (signal && !stop_requested) {
         stop_requested = true;
         log->warn("interrupted: stopping after this step");
@@ -593,15 +603,18 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
     if (!wait_dones(k, false)) break;
     ++k;
     result.steps_completed = k;
+    if (!end_request.empty()) {
+      stop_reason = end_request;
+      log->info("{} asked to end the run after step {}", end_request, k - 1);
+      break;
+    }
     if (progress && Clock::now() - last_progress > 500ms) {
       last_progress = Clock::now();
-      const double sim = core::to_seconds(static_cast<std::int64_t>(k) * fed.step_ns);
-      const double wall = std::chrono::duration<double>(Clock::now() - run_wall_start).count();
-      char line[256];
-      std::snprintf(line, sizeof line, "t=%8.2fs of %.0fs  %6.1fx real time  %s  %zu federates",
-                    sim, core::to_seconds(fed.duration_ns), wall > 0 ? sim / wall : 0.0,
-                    paused ? "paused" : "running", members.size());
-      progress(line);
+      std::map<std::string, std::string> statuses;
+      for (const auto& [n, m] : members) statuses[n] = m.status;
+      progress(progress_line(static_cast<std::int64_t>(k) * fed.step_ns, fed.duration_ns,
+                             std::chrono::duration<double>(Clock::now() - run_wall_start).count(),
+                             paused ? "paused" : "running", statuses));
     }
   }
   result.running_wall_s = std::chrono::duration<double>(Clock::now() - run_wall_start).count();
@@ -613,7 +626,8 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
   publish_state(msg::PHASE_STOPPING, k, stop_reason);
   grant(k, true);
   if (!wait_dones(k, true)) return finish("aborted", stop_reason, k);
-  const std::string outcome = k == total ? "finished" : "stopped";
+  const std::string outcome =
+      k == total ? "finished" : (!end_request.empty() ? "completed" : "stopped");
   log->info("run {} at step {} ({})", outcome, k, stop_reason.empty() ? "end of scenario" : stop_reason);
   return finish(outcome, stop_reason, k);
 }

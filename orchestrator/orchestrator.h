@@ -24,7 +24,8 @@ struct RunOptions {
   std::vector<std::string> peers;
 };
 
-// Called about twice a second with a one-line status (for the live progress line).
+// Called about twice a second with a one-line status (for the live progress line), and with a
+// federate's notice for the operator as "\n<name>: <text>" (printed on a line of its own).
 using ProgressFn = std::function<void(const std::string&)>;
 
 class Orchestrator {

@@ -17,6 +17,20 @@ std::string hex64(std::uint64_t v) {
   return buf;
 }
 
+std::string progress_line(std::int64_t sim_ns, std::int64_t duration_ns, double running_wall_s,
+                          const std::string& state,
+                          const std::map<std::string, std::string>& statuses) {
+  const double sim = core::to_seconds(sim_ns);
+  char head[128];
+  std::snprintf(head, sizeof head, "t=%8.2fs of %.0fs  %6.1fx real time  %s", sim,
+                core::to_seconds(duration_ns), running_wall_s > 0 ? sim / running_wall_s : 0.0,
+                state.c_str());
+  std::string line = head;
+  for (const auto& [name, text] : statuses)
+    if (!text.empty()) line += "  | " + name + ": " + text;
+  return line;
+}
+
 RunResult RunResult::begin(const core::FederationConfig& fed, const std::string& mode) {
   RunResult r;
   r.scenario = fed.name;

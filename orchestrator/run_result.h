@@ -33,7 +33,7 @@ struct RunResult {
   std::string mode;      // "processes" | "in-process"
   std::string pacing;    // "afap" | "realtime"
   double speed = 1.0;
-  std::string outcome = "aborted";  // finished | stopped | aborted
+  std::string outcome = "aborted";  // finished | completed (a federate ended it) | stopped | aborted
   std::string reason;
   std::uint64_t steps_completed = 0;
   std::uint64_t steps_total = 0;
@@ -54,6 +54,12 @@ struct RunResult {
   std::uint64_t overall_digest() const;
   int exit_code() const { return outcome == "aborted" ? 1 : 0; }
 };
+
+// The live progress line: simulated time of the total, speed versus wall clock, the run state,
+// then each federate's status text that is not empty ("name: text", in name order).
+std::string progress_line(std::int64_t sim_ns, std::int64_t duration_ns, double running_wall_s,
+                          const std::string& state,
+                          const std::map<std::string, std::string>& statuses);
 
 // Writes summary.json (pretty JSON). Throws on I/O failure.
 void write_summary(const RunResult& result, const std::string& path);

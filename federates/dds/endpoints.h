@@ -1,6 +1,7 @@
 // Typed DDS endpoints over a Participant: the data transport used by Ports, and the control
 // readers/writers used by the step-protocol client and the orchestrator (docs/protocol.md).
 #pragma once
+#include <algorithm>
 #include <fastdds/dds/core/status/SubscriptionMatchedStatus.hpp>
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
@@ -68,6 +69,18 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
     queue_.pop_front();
     return s;
   }
+  // Every queued sample once at least min_count are queued, or whatever is queued when the
+  // timeout passes or interrupt() is called. One wake-up for a batch the caller knows is coming
+  // (the orchestrator's step-done barrier) instead of one per sample.
+  std::deque<T> take_at_least(std::size_t min_count, std::chrono::nanoseconds timeout) {
+    std::unique_lock lock(mutex_);
+    wake_at_ = std::max<std::size_t>(min_count, 1);
+    cv_.wait_for(lock, timeout, [&] { return queue_.size() >= min_count || interrupted_; });
+    wake_at_ = 1;
+    std::deque<T> out;
+    out.swap(queue_);
+    return out;
+  }
   std::deque<T> take_all() {
     std::lock_guard lock(mutex_);
     std::deque<T> out;
@@ -98,11 +111,13 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (on_sample_) on_sample_(sample, info);
+      bool wake;
       {
         std::lock_guard lock(mutex_);
         queue_.push_back(sample);
+        wake = queue_.size() >= wake_at_;
       }
-      cv_.notify_all();
+      if (wake) cv_.notify_all();
     }
   }
   void on_subscription_matched(
@@ -122,6 +137,7 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   std::condition_variable cv_;
   std::deque<T> queue_;
   bool interrupted_ = false;
+  std::size_t wake_at_ = 1;  // queue length at which a new sample wakes waiters (mutex_)
   std::atomic<int> matched_{0};
   std::atomic<int> ever_matched_{0};
 };

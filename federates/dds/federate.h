@@ -91,6 +91,16 @@ class Federate {
   virtual bool wants_final_step() const { return false; }
   // Statistics for the summary (JSON object text) and a last chance to flush files.
   virtual std::string finish() { return "{}"; }
+  // One short line for the operator's progress display after a step ("waypoint 2 of 5",
+  // "downlink up, queue 3.1 kB"); "" when it has nothing to show. At most 95 characters.
+  virtual std::string status_text() const { return {}; }
+  // Non-empty after a step: this federate asks that the run end after the step, for this reason
+  // (e.g. guidance: "mission complete: landed"). The run's outcome is then "completed".
+  virtual std::string end_request() const { return {}; }
+  // A line for the operator, shown once by `skyfed run` above the progress line and in the
+  // orchestrator's log ("ground station: http://127.0.0.1:8080/  token …", "lost link at 75 s");
+  // returns it and forgets it. At most 199 characters.
+  virtual std::string take_notice() { return {}; }
 };
 
 template <class T>

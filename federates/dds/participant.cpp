@@ -3,9 +3,13 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -64,6 +68,57 @@ rtps::Locator_t udp_locator(const std::string& address, std::uint32_t port = 0) 
   return loc;
 }
 
+// RTPS well-known ports (RTPS 2.2 §9.6.1.1, Fast DDS defaults PB 7400, DG 250, PG 2, d1 10,
+// d3 11): a participant's metatraffic unicast port and user unicast port, which is also the
+// number of its shared-memory port (/dev/shm/fastrtps_port<N>).
+constexpr int kPortBase = 7400, kDomainGain = 250, kParticipantGain = 2;
+int metatraffic_unicast_port(int domain, int id) {
+  return kPortBase + kDomainGain * domain + 10 + kParticipantGain * id;
+}
+int user_unicast_port(int domain, int id) {
+  return kPortBase + kDomainGain * domain + 11 + kParticipantGain * id;
+}
+
+bool udp_port_free(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+  ::close(fd);
+  return ok;
+}
+
+// Participant ids to try, best first, for a shared-memory profile. Fast DDS's automatic choice
+// takes the lowest id whose UDP port is free, which after a crash is the dead process's id; its
+// shared-memory port file outlives it, and the other participants of the run keep the dead
+// segment mapped, so a restarted federate that reuses the id hears nothing (found with the
+// rejoin test, Federation.KilledFederateUnderContinue…). Ids whose port file does not exist come
+// first, then those with the oldest port files; ids held by a live participant (UDP port taken)
+// are left out.
+std::vector<int> participant_id_candidates(int domain) {
+  std::vector<int> fresh;
+  std::vector<std::pair<std::filesystem::file_time_type, int>> used;
+  for (int id = 0; id < 120; ++id) {
+    const int meta = metatraffic_unicast_port(domain, id);
+    if (meta > 65535) break;
+    if (!udp_port_free(meta)) continue;
+    std::error_code ec;
+    const std::filesystem::path file =
+        "/dev/shm/fastrtps_port" + std::to_string(user_unicast_port(domain, id));
+    const auto mtime = std::filesystem::last_write_time(file, ec);
+    if (ec)
+      fresh.push_back(id);
+    else
+      used.emplace_back(mtime, id);
+  }
+  std::sort(used.begin(), used.end());
+  for (const auto& [t, id] : used) fresh.push_back(id);
+  return fresh;
+}
+
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) {
@@ -111,7 +166,20 @@ Participant::Participant(const ParticipantOptions& options) {
       }
     }
   }
-  participant_ = factory->create_participant(options.domain, qos);
+  bool uses_shm = false;
+  for (const auto& t : qos.transport().user_transports)
+    if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t))
+      uses_shm = true;
+  if (uses_shm && qos.wire_protocol().participant_id < 0) {
+    // Try a few candidates: two federates starting at once may pick the same one.
+    const auto candidates = participant_id_candidates(static_cast<int>(options.domain));
+    for (std::size_t i = 0; i < candidates.size() && i < 8 && !participant_; ++i) {
+      qos.wire_protocol().participant_id = candidates[i];
+      participant_ = factory->create_participant(options.domain, qos);
+    }
+    qos.wire_protocol().participant_id = -1;
+  }
+  if (!participant_) participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)
     throw std::runtime_error("cannot create a DDS participant on domain " +
                              std::to_string(options.domain) + " with profile " + options.profile);
@@ -175,6 +243,12 @@ fdds::DataWriter* Participant::writer(fdds::Topic* topic, QosClass cls,
   // Fast repair of a lost fragment (loopback/UDP) instead of the 3 s default heartbeat.
   qos.reliable_writer_qos().times.heartbeatPeriod = eprosima::fastrtps::Duration_t(0, 50'000'000);
   qos.reliable_writer_qos().times.nackResponseDelay = eprosima::fastrtps::Duration_t(0, 0);
+  // Nack suppression keeps a just-sent sample from being re-sent on a NACK for this long. Its
+  // timer is started per sample on an idle writer; at 0 it fires at once, so every write woke the
+  // event thread (one context switch per write). A value of the heartbeat period lets one timer
+  // cover many steps' samples; the shared-memory and loopback links do not lose samples, and a
+  // real NACK is still answered on the next heartbeat (docs/benchmarks.md "Federation").
+  qos.reliable_writer_qos().times.nackSupressionDuration = eprosima::fastrtps::Duration_t(0, 50'000'000);
   qos.resource_limits().max_samples = 50000;
   qos.resource_limits().max_instances = 10;
   qos.resource_limits().max_samples_per_instance = 5000;

@@ -148,6 +148,7 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
   bool admitted = false;
   bool was_member_before = false;
   std::uint64_t steps_done = 0;
+  std::string last_status;  // the status text last sent on a done
   std::string failure;
   int exit_status = kExitFinished;
   auto matched_all = [&] {
@@ -277,6 +278,19 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
       done.counts().push_back(wc);
     }
     done.digest(ports.digest());
+    std::string status = federate->status_text();
+    if (status.size() > 95) status.resize(95);
+    if (status != last_status) {
+      done.status_changed(true);
+      done.status(status);
+      last_status = status;
+    }
+    std::string end = federate->end_request();
+    if (end.size() > 159) end.resize(159);
+    done.end_request(end);
+    std::string notice = federate->take_notice();
+    if (notice.size() > 199) notice.resize(199);
+    done.notice(notice);
     done_w.write(done);
   }
 
