@@ -7,6 +7,7 @@
 #include "ground/federate.h"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "dds/registry.h"
 #include "ground/ground_config.h"
@@ -171,6 +173,20 @@ class GroundFederate : public dds::Federate {
       station_->state().tick(t);  // drain step: nothing can be sent any more
     }
     count_new_events();
+    {
+      const LinkStatus l = station_->state().link();
+      const bool signal = l.signal;
+      if (l.ever_acquired && signal != last_signal_)
+        notice_ = "t=" + core::format_duration(t) + (signal ? " AOS" : " LOS") + " at the ground";
+      last_signal_ = signal;
+      char text[96];
+      std::snprintf(text, sizeof text, "%s %.1f kbit/s, %lld pkts (%lld stored, %lld missing), %zu alarms",
+                    !l.ever_acquired ? "no signal yet" : signal ? "AOS" : "LOS",
+                    l.rx_rate_bps / 1000.0, static_cast<long long>(l.packets),
+                    static_cast<long long>(l.packets_stored),
+                    static_cast<long long>(l.packets_missing), station_->state().alarms().size());
+      status_text_ = text;
+    }
     if (web_) {
       const auto now = std::chrono::steady_clock::now();
       if (ctx.final_step || web_updates_ == 0 || now - last_web_update_ >= web_interval_) {
@@ -184,6 +200,8 @@ class GroundFederate : public dds::Federate {
   }
 
   bool wants_final_step() const override { return true; }
+  std::string status_text() const override { return status_text_; }
+  std::string take_notice() override { return std::exchange(notice_, std::string()); }
 
   std::string finish() override {
     std::lock_guard lock(mutex_);
@@ -273,6 +291,7 @@ class GroundFederate : public dds::Federate {
     const std::string line = "open " + web_->url() + "  command token " + web_->token();
     std::cout << line << std::endl;
     log_->info("{}", line);
+    notice_ = "ground station " + line;  // shown by skyfed run above its progress line
   }
 
   void send_uplink(std::vector<std::uint8_t> bytes) {
@@ -328,6 +347,8 @@ class GroundFederate : public dds::Federate {
 
   std::shared_ptr<spdlog::logger> log_;
   std::string vehicle_;
+  std::string status_text_, notice_;  // progress line and operator notices (dds::Federate)
+  bool last_signal_ = false;
   GroundSettings settings_;
   std::unique_ptr<TelemetryFiles> files_;  // outlives station, encoder and decoded packets
   std::optional<GroundStation> station_;

@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <cstdio>
 #include <sstream>
+#include <utility>
 #include <string>
 
 #include "dds/registry.h"
@@ -74,6 +76,8 @@ class GuidanceFederate : public dds::Federate {
     const core::ConfigNode section = cfg.scenario.at("guidance");
     section.at("plan");  // required here: the federate has no other way to get a plan
     GuidanceConfig config = parse_guidance_config(section);
+    // end_run: landed -> the run ends (outcome "completed") once the vehicle has landed.
+    if (auto e = section.find("end_run")) end_run_when_landed_ = e->as_enum({"never", "landed"}) == "landed";
     start_ = start_demand(config.plan);
     is_table_ = config.plan.kind == Plan::Kind::demand_table;
     table_ = config.plan.table;
@@ -130,7 +134,17 @@ class GuidanceFederate : public dds::Federate {
     s.last_rejection(last_rejection_);
     s.last_command_counter(last_command_counter_);  // echoed by the vehicle's onboard telemetry
     s.last_command_opcode(last_command_opcode_);
+    if (s.mode_name().to_string() != last_mode_ && !last_mode_.empty()) {
+      // A phase change is news for the operator (skyfed run prints it above the progress line).
+      notice_ = "t=" + fmt_time(t) + " " + last_mode_ + " -> " + s.mode_name().to_string();
+      if (s.waypoint() >= 0) notice_ += " (waypoint " + std::to_string(s.waypoint()) + ")";
+    }
     last_mode_ = s.mode_name().to_string();
+    char text[96];
+    std::snprintf(text, sizeof text, "%s wp %d, %.0f m to go, xte %.1f m, uplink %.0f s ago",
+                  last_mode_.c_str(), s.waypoint(), s.distance_to_go_m(), s.cross_track_m(),
+                  s.time_since_uplink_s());
+    status_text_ = text;
 
     msg::GuidanceDemand d;
     d.vehicle(vehicle_);
@@ -140,6 +154,12 @@ class GuidanceFederate : public dds::Federate {
     d.altitude_m(demand.altitude_m);
     demand_out_->write(d);
     status_out_->write(s);
+  }
+
+  std::string status_text() const override { return status_text_; }
+  std::string take_notice() override { return std::exchange(notice_, std::string()); }
+  std::string end_request() const override {
+    return end_run_when_landed_ && last_mode_ == "landed" ? "mission complete: landed" : "";
   }
 
   std::string finish() override {
@@ -226,6 +246,8 @@ class GuidanceFederate : public dds::Federate {
   std::uint16_t last_command_opcode_ = 0;
   std::string last_rejection_;
   std::string last_mode_;
+  std::string status_text_, notice_;
+  bool end_run_when_landed_ = false;
   std::uint64_t steps_ = 0, steps_without_nav_ = 0, frames_ = 0, packets_ = 0;
   std::uint64_t other_consumer_ = 0, accepted_ = 0, rejected_ = 0;
   std::map<std::string, std::uint64_t> rejections_;

@@ -291,7 +291,8 @@ LostLinkConfig parse_lost_link(const ConfigNode& node) {
 }
 
 GuidanceConfig parse_guidance_config(const ConfigNode& section) {
-  section.allow_only({"plan", "limits", "gains", "lost_link", "heading"});
+  // end_run belongs to the federate (it asks the orchestrator to end the run; federate.cpp).
+  section.allow_only({"plan", "limits", "gains", "lost_link", "heading", "end_run"});
   GuidanceConfig c;
   if (auto l = section.find("limits")) c.limits = parse_limits(*l);
   if (auto g = section.find("gains")) c.gains = parse_gains(*g);

@@ -7,11 +7,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "dds/federate.h"
@@ -173,6 +175,34 @@ class LinkFederate : public dds::Federate {
         publish_stats(v.name, static_cast<std::uint8_t>(d), ch.stats());
       }
     }
+    describe(ctx.t_end_ns);
+  }
+
+  std::string status_text() const override { return status_text_; }
+  std::string take_notice() override { return std::exchange(notice_, std::string()); }
+
+  // The first vehicle's link for the operator: a status line, and a notice when a direction goes
+  // silent / out of sight or comes back.
+  void describe(core::SimTimeNs t) {
+    if (vehicles_.empty()) return;
+    const auto& v = vehicles_.front();
+    std::string text;
+    for (std::size_t d = 0; d < 2; ++d) {
+      const RadioStatus st = v.link->channel(kDirections[d]).status();
+      const bool up = st.link_up && !st.silence_on;
+      const char* state = st.silence_on ? "SILENCE" : st.link_up ? "up" : "NO SIGHT";
+      char part[64];
+      std::snprintf(part, sizeof part, "%s%s %s %.1fk q %.1f kB", d ? ", " : "",
+                    std::string(to_string(kDirections[d])).c_str(), state, st.rate_bps / 1000.0,
+                    static_cast<double>(st.queue_bytes) / 1000.0);
+      text += part;
+      if (steps_described_ > 0 && up != was_up_[d])
+        notice_ += (notice_.empty() ? "t=" + core::format_duration(t) + " " : std::string(", ")) +
+                   std::string(to_string(kDirections[d])) + (up ? " back" : std::string(" ") + state);
+      was_up_[d] = up;
+    }
+    ++steps_described_;
+    status_text_ = text;
   }
 
   std::string finish() override {
@@ -327,6 +357,9 @@ class LinkFederate : public dds::Federate {
   dds::Input<msg::VehicleState>* state_in_ = nullptr;
   dds::Output<msg::RadioStatus>* status_out_ = nullptr;
   dds::Output<msg::LinkStats>* stats_out_ = nullptr;
+  std::string status_text_, notice_;  // progress line and operator notices (dds::Federate)
+  std::array<bool, 2> was_up_{};
+  std::uint64_t steps_described_ = 0;
   std::uint64_t commands_applied_ = 0;
   std::uint64_t commands_rejected_ = 0;
   std::uint64_t frames_unknown_vehicle_ = 0;
