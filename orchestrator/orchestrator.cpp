@@ -139,6 +139,8 @@ struct Orchestrator::Impl {
     sd.seed(fed.seed);
     sd.scenario_name(bundle.scenario_name);
     sd.scenario_yaml(bundle.scenario_yaml);
+    sd.realtime(fed.pacing == core::Pacing::kRealtime);
+    sd.speed(fed.speed);
     for (const auto& f : bundle.files) {
       msg::ScenarioFile sf;
       sf.path(f.path);

@@ -114,6 +114,10 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     const std::string path = core::materialize_bundle(bundle, work);
     cfg.scenario = core::ConfigNode::load_file(path);
     cfg.federation = core::parse_federation(cfg.scenario);
+    // The pacing the orchestrator runs with (the command line may override the scenario's);
+    // e.g. the ground starts its web page in realtime runs.
+    cfg.federation.pacing = scenario->realtime() ? core::Pacing::kRealtime : core::Pacing::kAfap;
+    if (scenario->speed() > 0) cfg.federation.speed = scenario->speed();
     const core::FederateEntry* entry = cfg.federation.find(name_);
     if (!entry) cfg.scenario.at("federates").fail("an entry for this federate '" + name_ + "'");
     cfg.type = entry->type;
