@@ -92,7 +92,8 @@ class Federate {
   // Statistics for the summary (JSON object text) and a last chance to flush files.
   virtual std::string finish() { return "{}"; }
   // One short line for the operator's progress display after a step ("waypoint 2 of 5",
-  // "downlink up, queue 3.1 kB"); "" when it has nothing to show. At most 95 characters.
+  // "downlink up, queue 3.1 kB"); "" when it has nothing to show. At most 95 characters. Asked
+  // a few times per wall second, not every step: build the text here, not in step().
   virtual std::string status_text() const { return {}; }
   // Non-empty after a step: this federate asks that the run end after the step, for this reason
   // (e.g. guidance: "mission complete: landed"). The run's outcome is then "completed".

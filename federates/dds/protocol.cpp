@@ -153,6 +153,8 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
   bool was_member_before = false;
   std::uint64_t steps_done = 0;
   std::string last_status;  // the status text last sent on a done
+  // The status text is for a display refreshed twice a second: ask for it at most every 250 ms.
+  auto next_status_at = std::chrono::steady_clock::now();
   std::string failure;
   int exit_status = kExitFinished;
   auto matched_all = [&] {
@@ -282,12 +284,15 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
       done.counts().push_back(wc);
     }
     done.digest(ports.digest());
-    std::string status = federate->status_text();
-    if (status.size() > 95) status.resize(95);
-    if (status != last_status) {
-      done.status_changed(true);
-      done.status(status);
-      last_status = status;
+    if (const auto now = std::chrono::steady_clock::now(); now >= next_status_at) {
+      next_status_at = now + std::chrono::milliseconds(250);
+      std::string status = federate->status_text();
+      if (status.size() > 95) status.resize(95);
+      if (status != last_status) {
+        done.status_changed(true);
+        done.status(status);
+        last_status = status;
+      }
     }
     std::string end = federate->end_request();
     if (end.size() > 159) end.resize(159);

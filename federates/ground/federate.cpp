@@ -175,17 +175,9 @@ class GroundFederate : public dds::Federate {
     count_new_events();
     {
       const LinkStatus l = station_->state().link();
-      const bool signal = l.signal;
-      if (l.ever_acquired && signal != last_signal_)
-        notice_ = "t=" + core::format_duration(t) + (signal ? " AOS" : " LOS") + " at the ground";
-      last_signal_ = signal;
-      char text[96];
-      std::snprintf(text, sizeof text, "%s %.1f kbit/s, %lld pkts (%lld stored, %lld missing), %zu alarms",
-                    !l.ever_acquired ? "no signal yet" : signal ? "AOS" : "LOS",
-                    l.rx_rate_bps / 1000.0, static_cast<long long>(l.packets),
-                    static_cast<long long>(l.packets_stored),
-                    static_cast<long long>(l.packets_missing), station_->state().alarms().size());
-      status_text_ = text;
+      if (l.ever_acquired && l.signal != last_signal_)
+        notice_ = "t=" + core::format_duration(t) + (l.signal ? " AOS" : " LOS") + " at the ground";
+      last_signal_ = l.signal;
     }
     if (web_) {
       const auto now = std::chrono::steady_clock::now();
@@ -200,7 +192,18 @@ class GroundFederate : public dds::Federate {
   }
 
   bool wants_final_step() const override { return true; }
-  std::string status_text() const override { return status_text_; }
+  std::string status_text() const override {
+    if (!station_) return {};
+    std::lock_guard lock(mutex_);  // the HTTP thread's acknowledgements touch the alarms
+    const LinkStatus l = station_->state().link();
+    char text[96];
+    std::snprintf(text, sizeof text, "%s %.1f kbit/s, %lld pkts (%lld stored, %lld missing), %zu alarms",
+                  !l.ever_acquired ? "no signal yet" : l.signal ? "AOS" : "LOS",
+                  l.rx_rate_bps / 1000.0, static_cast<long long>(l.packets),
+                  static_cast<long long>(l.packets_stored),
+                  static_cast<long long>(l.packets_missing), station_->state().alarms().size());
+    return text;
+  }
   std::string take_notice() override { return std::exchange(notice_, std::string()); }
 
   std::string finish() override {
@@ -347,7 +350,7 @@ class GroundFederate : public dds::Federate {
 
   std::shared_ptr<spdlog::logger> log_;
   std::string vehicle_;
-  std::string status_text_, notice_;  // progress line and operator notices (dds::Federate)
+  std::string notice_;  // operator notices (dds::Federate::take_notice)
   bool last_signal_ = false;
   GroundSettings settings_;
   std::unique_ptr<TelemetryFiles> files_;  // outlives station, encoder and decoded packets
@@ -356,7 +359,7 @@ class GroundFederate : public dds::Federate {
   std::unique_ptr<UdpBridge> bridge_;
   std::unique_ptr<WebServer> web_;
   std::string archive_path_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   const dds::StepContext* step_ctx_ = nullptr;
   std::size_t next_script_ = 0;
   std::optional<msg::LinkStats> link_stats_[2];

@@ -140,11 +140,6 @@ class GuidanceFederate : public dds::Federate {
       if (s.waypoint() >= 0) notice_ += " (waypoint " + std::to_string(s.waypoint()) + ")";
     }
     last_mode_ = s.mode_name().to_string();
-    char text[96];
-    std::snprintf(text, sizeof text, "%s wp %d, %.0f m to go, xte %.1f m, uplink %.0f s ago",
-                  last_mode_.c_str(), s.waypoint(), s.distance_to_go_m(), s.cross_track_m(),
-                  s.time_since_uplink_s());
-    status_text_ = text;
 
     msg::GuidanceDemand d;
     d.vehicle(vehicle_);
@@ -154,9 +149,18 @@ class GuidanceFederate : public dds::Federate {
     d.altitude_m(demand.altitude_m);
     demand_out_->write(d);
     status_out_->write(s);
+    last_status_ = std::move(s);
   }
 
-  std::string status_text() const override { return status_text_; }
+  std::string status_text() const override {
+    if (last_mode_.empty()) return {};
+    const msg::GuidanceStatus& s = last_status_;
+    char text[96];
+    std::snprintf(text, sizeof text, "%s wp %d, %.0f m to go, xte %.1f m, uplink %.0f s ago",
+                  last_mode_.c_str(), s.waypoint(), s.distance_to_go_m(), s.cross_track_m(),
+                  s.time_since_uplink_s());
+    return text;
+  }
   std::string take_notice() override { return std::exchange(notice_, std::string()); }
   std::string end_request() const override {
     return end_run_when_landed_ && last_mode_ == "landed" ? "mission complete: landed" : "";
@@ -246,7 +250,8 @@ class GuidanceFederate : public dds::Federate {
   std::uint16_t last_command_opcode_ = 0;
   std::string last_rejection_;
   std::string last_mode_;
-  std::string status_text_, notice_;
+  std::string notice_;
+  msg::GuidanceStatus last_status_;  // the last one published (status_text)
   bool end_run_when_landed_ = false;
   std::uint64_t steps_ = 0, steps_without_nav_ = 0, frames_ = 0, packets_ = 0;
   std::uint64_t other_consumer_ = 0, accepted_ = 0, rejected_ = 0;

@@ -175,34 +175,42 @@ class LinkFederate : public dds::Federate {
         publish_stats(v.name, static_cast<std::uint8_t>(d), ch.stats());
       }
     }
-    describe(ctx.t_end_ns);
+    notice_link_edges(ctx.t_end_ns);
   }
 
-  std::string status_text() const override { return status_text_; }
-  std::string take_notice() override { return std::exchange(notice_, std::string()); }
-
-  // The first vehicle's link for the operator: a status line, and a notice when a direction goes
-  // silent / out of sight or comes back.
-  void describe(core::SimTimeNs t) {
-    if (vehicles_.empty()) return;
-    const auto& v = vehicles_.front();
+  // The first vehicle's two directions: state, the rate a frame starting now would use, queue.
+  std::string status_text() const override {
+    if (vehicles_.empty()) return {};
     std::string text;
     for (std::size_t d = 0; d < 2; ++d) {
-      const RadioStatus st = v.link->channel(kDirections[d]).status();
-      const bool up = st.link_up && !st.silence_on;
-      const char* state = st.silence_on ? "SILENCE" : st.link_up ? "up" : "NO SIGHT";
+      const RadioStatus st = vehicles_.front().link->channel(kDirections[d]).status();
       char part[64];
       std::snprintf(part, sizeof part, "%s%s %s %.1fk q %.1f kB", d ? ", " : "",
-                    std::string(to_string(kDirections[d])).c_str(), state, st.rate_bps / 1000.0,
-                    static_cast<double>(st.queue_bytes) / 1000.0);
+                    std::string(to_string(kDirections[d])).c_str(), state_word(st),
+                    st.rate_bps / 1000.0, static_cast<double>(st.queue_bytes) / 1000.0);
       text += part;
-      if (steps_described_ > 0 && up != was_up_[d])
+    }
+    return text;
+  }
+  std::string take_notice() override { return std::exchange(notice_, std::string()); }
+
+  static const char* state_word(const RadioStatus& st) {
+    return st.silence_on ? "SILENCE" : st.link_up ? "up" : "NO SIGHT";
+  }
+
+  // A notice when a direction of the first vehicle's link goes silent / out of sight or comes
+  // back.
+  void notice_link_edges(core::SimTimeNs t) {
+    if (vehicles_.empty()) return;
+    for (std::size_t d = 0; d < 2; ++d) {
+      const RadioStatus st = vehicles_.front().link->channel(kDirections[d]).status();
+      const bool up = st.link_up && !st.silence_on;
+      if (edges_seen_ && up != was_up_[d])
         notice_ += (notice_.empty() ? "t=" + core::format_duration(t) + " " : std::string(", ")) +
-                   std::string(to_string(kDirections[d])) + (up ? " back" : std::string(" ") + state);
+                   std::string(to_string(kDirections[d])) + (up ? " back" : std::string(" ") + state_word(st));
       was_up_[d] = up;
     }
-    ++steps_described_;
-    status_text_ = text;
+    edges_seen_ = true;
   }
 
   std::string finish() override {
@@ -357,9 +365,9 @@ class LinkFederate : public dds::Federate {
   dds::Input<msg::VehicleState>* state_in_ = nullptr;
   dds::Output<msg::RadioStatus>* status_out_ = nullptr;
   dds::Output<msg::LinkStats>* stats_out_ = nullptr;
-  std::string status_text_, notice_;  // progress line and operator notices (dds::Federate)
-  std::array<bool, 2> was_up_{};
-  std::uint64_t steps_described_ = 0;
+  std::string notice_;          // operator notices (dds::Federate::take_notice)
+  std::array<bool, 2> was_up_{};  // per direction at the last step (notice_link_edges)
+  bool edges_seen_ = false;
   std::uint64_t commands_applied_ = 0;
   std::uint64_t commands_rejected_ = 0;
   std::uint64_t frames_unknown_vehicle_ = 0;

@@ -96,6 +96,16 @@ class Process {
   std::optional<int> status_;
 };
 
+// Runs `skyfed <args>` with its output in `log`; its exit status, or -1 when it did not end
+// within the timeout (it is killed then).
+inline int run_skyfed(const std::vector<std::string>& args, const std::string& log,
+                      std::chrono::milliseconds timeout = std::chrono::seconds(300)) {
+  std::vector<std::string> argv{bin("skyfed")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  Process p(argv, log);
+  return p.wait(timeout).value_or(-1);
+}
+
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;

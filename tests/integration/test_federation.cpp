@@ -38,15 +38,6 @@ std::string counters_scenario(int domain, const std::string& duration, const std
          "  counter/c: {reads: [counter/a, counter/b]}\n";
 }
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log,
-               std::chrono::milliseconds timeout = 120s) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  auto st = p.wait(timeout);
-  return st.value_or(-1);
-}
-
 }  // namespace
 
 TEST(Federation, CountersOverSeveralPeriodsGiveExactOutputs) {

@@ -27,13 +27,6 @@ constexpr long long kGuidanceStepNs = 50 * kMs;  // guidance/sprite-1 period 5 x
 constexpr long long kSilenceFromNs = 60'000 * kMs, kSilenceToNs = 90'000 * kMs;
 constexpr long long kLostLinkTimeoutNs = 15'000 * kMs;
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  return p.wait(300s).value_or(-1);
-}
-
 // First grid instant of the guidance (multiples of its 50 ms period) at or after t.
 long long guidance_step_at_or_after(long long t_ns) {
   return (t_ns + kGuidanceStepNs - 1) / kGuidanceStepNs * kGuidanceStepNs;

@@ -53,14 +53,6 @@ std::string scenario(int domain, const std::string& environment_extra = "",
          "                          velocity_ned_mps: [20, 0, -100], first_at: 500ms}\n";
 }
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log,
-               std::chrono::milliseconds timeout = 240s) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  return p.wait(timeout).value_or(-1);
-}
-
 // US76 below 11 km, written out independently of the model (US76 eq. 18, 33a, 42):
 // T = T0 + L H, p = p0 (T0/T)^(g0/(R L)), rho = p/(R T), R = R*/M0.
 struct Air {

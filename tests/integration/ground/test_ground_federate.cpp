@@ -80,14 +80,6 @@ struct Scenario {
   }
 };
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log,
-               std::chrono::milliseconds timeout = 240s) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  return p.wait(timeout).value_or(-1);
-}
-
 struct GroundRun {
   std::string dir, log;
   int status = -1;

@@ -66,13 +66,6 @@ std::string scenario(int domain, const std::string& duration, const std::string&
          "  guidance_uplink_stub/sprite-1:\n" + uplink;
 }
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  return p.wait(240s).value_or(-1);
-}
-
 struct Run {
   std::string dir, log;
   int status = -1;

@@ -53,14 +53,6 @@ struct Scenario {
   }
 };
 
-int run_skyfed(const std::vector<std::string>& args, const std::string& log,
-               std::chrono::milliseconds timeout = 180s) {
-  std::vector<std::string> argv{bin("skyfed")};
-  argv.insert(argv.end(), args.begin(), args.end());
-  Process p(argv, log);
-  return p.wait(timeout).value_or(-1);
-}
-
 // Runs the scenario to completion in `dir`/`name`; returns the run directory.
 std::string run_scenario(const TempDir& dir, const Scenario& s, const std::string& name,
                          const std::vector<std::string>& extra = {}) {
