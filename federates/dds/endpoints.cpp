@@ -3,6 +3,8 @@
 
 #include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
+#include <mutex>
+
 namespace skyfed::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -12,7 +14,13 @@ struct DdsTransport::Listener : public fdds::DataReaderListener {
       : type(t), deliver(std::move(d)), buffer(t->createData()) {}
   ~Listener() override { type->deleteData(buffer); }
   // The type instance is the listener's own: it outlives every callback.
+  // Fast DDS calls this from more than one thread: the transport's receive thread for remote
+  // writers, and the writing thread itself for a writer of the same participant (a federate that
+  // reads a topic it also writes gets its own samples that way; Ports drops them). The shared
+  // `buffer` is therefore taken under a lock: without it two takes interleaved and a sample was
+  // lost now and then (blob benchmark, main-thread steps; docs/protocol.md "Completeness").
   void on_data_available(fdds::DataReader* reader) override {
+    std::lock_guard lock(mutex);
     fdds::SampleInfo info;
     while (reader->take_next_sample(buffer, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
       if (info.valid_data) deliver(buffer);
@@ -21,6 +29,7 @@ struct DdsTransport::Listener : public fdds::DataReaderListener {
   std::function<void(const void*)> deliver;
   void* buffer;
   fdds::DataReader* reader = nullptr;
+  std::mutex mutex;
 };
 
 DdsTransport::DdsTransport(Participant& participant) : participant_(participant) {}

@@ -141,7 +141,10 @@ class Ports {
   std::vector<std::string> input_topics() const;
   std::vector<std::string> output_topics() const;
   // Rejoined late: a source it has heard nothing from yet is not waited for (docs/protocol.md).
-  void set_late_joiner(bool late) { late_joiner_ = late; }
+  void set_late_joiner(bool late) {
+    std::lock_guard lock(count_mutex_);
+    late_joiner_ = late;
+  }
   // Blocks until every (topic, source, incarnation) this federate reads has delivered at least
   // `count` samples; false on timeout (then *missing says what is missing).
   bool wait_complete(const msg::StepGrant& grant, std::int64_t timeout_ns, std::string* missing);
@@ -173,7 +176,7 @@ class Ports {
   Transport* transport_;
   std::string name_;
   std::uint32_t incarnation_ = 1;
-  bool late_joiner_ = false;
+  bool late_joiner_ = false;  // count_mutex_
   const StepContext* ctx_ = nullptr;
   std::map<std::string, std::unique_ptr<ReaderBase>> readers_;
   std::map<std::string, std::unique_ptr<WriterBase>> writers_;
@@ -184,9 +187,18 @@ class Ports {
 
   std::mutex count_mutex_;
   std::condition_variable count_cv_;
-  // Highest sequence number received per (topic, source incarnation). Reliable in-order delivery
-  // per writer makes "highest >= count" mean "all of them".
-  std::map<std::pair<std::string, SourceId>, std::uint64_t> received_;
+  // What arrived per (topic, source incarnation): the first sequence number and the end of the
+  // unbroken run from it. A writer numbers its samples 1, 2, … and reliable delivery is in order,
+  // so `contiguous >= count` (from 1, or from the first one heard by a late joiner) means all
+  // of them; a gap (`gap_at`, the first sequence number skipped) is never filled and makes the
+  // completeness wait fail at the step deadline with what is missing, instead of a step that
+  // silently lacks a sample.
+  struct Received {
+    std::uint64_t first = 0;
+    std::uint64_t contiguous = 0;
+    std::uint64_t gap_at = 0;
+  };
+  std::map<std::pair<std::string, SourceId>, Received> received_;
 };
 
 template <class T>

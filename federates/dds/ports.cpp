@@ -65,8 +65,15 @@ std::vector<std::string> Ports::output_topics() const {
 void Ports::on_received(const std::string& topic, const msg::SampleHeader& header) {
   {
     std::lock_guard lock(count_mutex_);
-    auto& highest = received_[{topic, SourceId{header.source().to_string(), header.incarnation()}}];
-    highest = std::max<std::uint64_t>(highest, header.seq());
+    auto& r = received_[{topic, SourceId{header.source().to_string(), header.incarnation()}}];
+    const std::uint64_t seq = header.seq();
+    if (r.first == 0) {
+      r.first = r.contiguous = seq;
+    } else if (seq == r.contiguous + 1 && r.gap_at == 0) {
+      r.contiguous = seq;
+    } else if (seq > r.contiguous + 1 && r.gap_at == 0) {
+      r.gap_at = r.contiguous + 1;
+    }
   }
   count_cv_.notify_all();
 }
@@ -80,11 +87,19 @@ bool Ports::wait_complete(const msg::StepGrant& grant, std::int64_t timeout_ns,
       if (wc.source() == name_) continue;  // own samples are never read back
       auto it = received_.find({topic, SourceId{wc.source().to_string(), wc.incarnation()}});
       if (it == received_.end() && late_joiner_) continue;
-      const std::uint64_t have = it == received_.end() ? 0 : it->second;
+      const Received r = it == received_.end() ? Received{} : it->second;
+      // Not a late joiner: the samples count from the writer's first one.
+      const bool from_start = r.first == 1 || late_joiner_;
+      const std::uint64_t have = from_start ? r.contiguous : 0;
       if (have < wc.count()) {
-        if (why)
+        if (why) {
           *why = topic + " from " + wc.source().to_string() + ": have " + std::to_string(have) +
                  " of " + std::to_string(wc.count());
+          if (r.gap_at != 0)
+            *why += " (sample " + std::to_string(r.gap_at) + " never arrived; later ones did)";
+          else if (!from_start && r.first != 0)
+            *why += " (the first sample heard was " + std::to_string(r.first) + ")";
+        }
         return false;
       }
     }

@@ -7,6 +7,7 @@
 #include <testingPubSubTypes.h>
 #include <vehiclePubSubTypes.h>
 
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -14,13 +15,36 @@ namespace skyfed::dds {
 
 namespace msg = ::skyfed::msg;
 
+// A generated PubSub type whose getKey() may be called from several threads at once.
+// fastddsgen's getKey() computes the key hash in buffers of the type object (m_keyBuffer, m_md5),
+// and Fast DDS calls it on the one object a participant registers per type name, both from a
+// thread that writes a sample and from the receive thread that files a received sample under
+// its instance. A federate that reads and writes one type (the link, the ground, the onboard
+// side, the test federates) had concurrent calls mix their keys: a received sample was filed
+// under a wrong instance, and once the reader's instance limit was reached, one was rejected and
+// never delivered (found by the completeness check of docs/protocol.md "Completeness"). One call
+// at a time here; a key hash is 64 bytes of MD5, so the lock is held for well under a
+// microsecond.
+template <class Base>
+class LockedKeyType : public Base {
+ public:
+  bool getKey(void* data, eprosima::fastrtps::rtps::InstanceHandle_t* handle,
+              bool force_md5 = false) override {
+    std::lock_guard lock(key_mutex_);
+    return Base::getKey(data, handle, force_md5);
+  }
+
+ private:
+  std::mutex key_mutex_;
+};
+
 template <class T>
 struct TopicTraits;
 
 #define SKYFED_DATA_TYPE(T, KEY)                                            \
   template <>                                                               \
   struct TopicTraits<msg::T> {                                              \
-    using PubSub = msg::T##PubSubType;                                      \
+    using PubSub = LockedKeyType<msg::T##PubSubType>;                       \
     static constexpr const char* kTypeName = #T;                            \
     static std::string key(const msg::T& s) { return s.KEY().to_string(); } \
   };

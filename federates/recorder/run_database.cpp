@@ -11,6 +11,10 @@ RunDatabase::RunDatabase(const std::string& path) {
   for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix, ec);
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK)
     throw std::runtime_error("cannot open run database " + path);
+  // Someone may read the database while the run starts (a test, `sqlite3` on a live run): the
+  // switch to WAL needs the lock for a moment, so wait for it instead of failing configure()
+  // with "database is locked" (seen in Federation.FederatesExitNonZeroWhenTheOrchestratorIsKilled).
+  sqlite3_busy_timeout(db_, 5000);
   exec("PRAGMA journal_mode=WAL");
   exec("PRAGMA synchronous=NORMAL");
   exec(
