@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "dds/thread_id.h"
+
 namespace skyfed::dds {
 
 namespace fdds = eprosima::fastdds::dds;
@@ -122,6 +124,9 @@ std::vector<int> participant_id_candidates(int domain) {
 }  // namespace
 
 Participant::Participant(const ParticipantOptions& options) {
+  // Links thread_id.cpp into every executable with a participant, whose `syscall` serves Fast
+  // DDS's per-check gettid from a per-thread cache (see there).
+  (void)cached_thread_id();
   load_profiles_once(options.profile);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
