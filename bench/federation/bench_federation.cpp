@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -32,18 +33,28 @@ constexpr int kPingDomain = 190;
 
 std::string exe_dir() { return fs::read_symlink("/proc/self/exe").parent_path().string(); }
 
-// Echo side of the round trip: reads "ping" blobs, writes them back on "pong".
+// Echo side of the round trip: reads "ping" blobs and writes them back on "pong" from the DDS
+// receive thread, as a federate runs its step from the grant's receive thread (protocol.cpp).
 int pong(int count) {
   skyfed::dds::Participant p(skyfed::dds::ParticipantOptions{kPingDomain, "local", "", {}, "pong"});
-  skyfed::dds::ControlReader<skyfed::msg::BlobSample> in(p, "bench.ping", skyfed::dds::QosClass::kStream);
   skyfed::dds::ControlWriter<skyfed::msg::BlobSample> out(p, "bench.pong", skyfed::dds::QosClass::kStream);
-  for (int i = 0; i < count; ++i) {
-    auto s = in.next(std::chrono::seconds(20));
-    if (!s) return 1;
-    out.write(*s);
+  skyfed::dds::ControlReader<skyfed::msg::BlobSample> in(p, "bench.ping", skyfed::dds::QosClass::kStream);
+  std::atomic<int> echoed{0};
+  in.set_handler([&](const skyfed::msg::BlobSample& s) {
+    skyfed::msg::BlobSample copy = s;
+    out.write(copy);
+    if (++echoed == count) in.poke();
+    return true;
+  });
+  // Ends when all are echoed, or after 20 s without a ping.
+  int seen = 0;
+  for (auto last = Clock::now(); echoed < count && Clock::now() - last < std::chrono::seconds(20);) {
+    in.next(std::chrono::seconds(1));
+    if (echoed != seen) seen = echoed, last = Clock::now();
   }
+  in.set_handler({});
   out.wait_acked(std::chrono::seconds(2));
-  return 0;
+  return echoed == count ? 0 : 1;
 }
 
 double raw_round_trip_us(int pings) {

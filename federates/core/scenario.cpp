@@ -55,7 +55,7 @@ FederationConfig parse_federation(const ConfigNode& root) {
 
   auto fed = root.at("federation");
   fed.allow_only({"domain", "step", "duration", "pacing", "speed", "on_federate_loss", "profile",
-                  "step_deadline", "join_timeout"});
+                  "step_deadline", "join_timeout", "step_thread"});
   cfg.domain = static_cast<int>(fed.at("domain").as_int(0, 232));
   cfg.step_ns = fed.at("step").as_duration(kNsPerUs, 10 * kNsPerS);
   cfg.duration_ns = fed.at("duration").as_duration(cfg.step_ns, 1000LL * 3600 * kNsPerS);
@@ -73,6 +73,8 @@ FederationConfig parse_federation(const ConfigNode& root) {
                                           3600 * kNsPerS);
   cfg.join_timeout_ns =
       fed.get_duration("join_timeout", cfg.join_timeout_ns, 100 * kNsPerMs, 3600 * kNsPerS);
+  if (auto p = fed.find("step_thread"))
+    cfg.step_in_receive_thread = p->as_enum({"receive", "main"}) == "receive";
 
   auto feds = root.at("federates");
   if (!feds.is_map() || feds.entries().empty())

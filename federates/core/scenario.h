@@ -37,6 +37,11 @@ struct FederationConfig {
   std::string profile = "local";
   SimTimeNs step_deadline_ns = 10 * kNsPerS;  // wall-clock limit for one step's dones
   SimTimeNs join_timeout_ns = 60 * kNsPerS;   // wall-clock limit for every required hello
+  // Where a federate process runs its step: in the DDS receive thread that delivered the grant
+  // when its inputs are complete (true, the default), or always in its main loop (false:
+  // `federation.step_thread: main`, for code that must stay on one thread; one more thread
+  // hand-off per step). docs/protocol.md "Threads of a federate process".
+  bool step_in_receive_thread = true;
   std::vector<FederateEntry> federates;
 
   std::int64_t total_steps() const { return duration_ns / step_ns; }

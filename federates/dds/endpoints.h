@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 
@@ -63,7 +64,8 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   // Next queued sample, waiting up to timeout; nullopt on timeout or when woken by interrupt().
   std::optional<T> next(std::chrono::nanoseconds timeout) {
     std::unique_lock lock(mutex_);
-    cv_.wait_for(lock, timeout, [&] { return !queue_.empty() || interrupted_; });
+    cv_.wait_for(lock, timeout, [&] { return !queue_.empty() || interrupted_ || poked_; });
+    poked_ = false;
     if (queue_.empty()) return std::nullopt;
     T s = std::move(queue_.front());
     queue_.pop_front();
@@ -75,7 +77,9 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   std::deque<T> take_at_least(std::size_t min_count, std::chrono::nanoseconds timeout) {
     std::unique_lock lock(mutex_);
     wake_at_ = std::max<std::size_t>(min_count, 1);
-    cv_.wait_for(lock, timeout, [&] { return queue_.size() >= min_count || interrupted_; });
+    cv_.wait_for(lock, timeout,
+                 [&] { return queue_.size() >= min_count || interrupted_ || poked_; });
+    poked_ = false;
     wake_at_ = 1;
     std::deque<T> out;
     out.swap(queue_);
@@ -101,6 +105,24 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   }
   int matched() const { return matched_.load(); }
   int ever_matched() const { return ever_matched_.load(); }
+  // Makes the current or next wait of next()/take_at_least() return (once), e.g. when another
+  // topic brought something the waiting thread must look at.
+  void poke() {
+    {
+      std::lock_guard lock(mutex_);
+      poked_ = true;
+    }
+    cv_.notify_all();
+  }
+  // A handler called in the DDS listener thread for each sample before it is queued; when it
+  // returns true the sample is consumed there and not queued. Set before samples can arrive
+  // (right after construction); it must outlive the reader or be made inert.
+  using Handler = std::function<bool(const T&)>;
+  void set_handler(Handler handler) {
+    auto h = handler ? std::make_shared<const Handler>(std::move(handler)) : nullptr;
+    std::lock_guard lock(mutex_);
+    handler_ = std::move(h);
+  }
   // Lets other conditions wake next() (e.g. a child process exit).
   std::mutex& mutex() { return mutex_; }
   std::condition_variable& cv() { return cv_; }
@@ -111,10 +133,16 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
     while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (on_sample_) on_sample_(sample, info);
+      std::shared_ptr<const Handler> handler;
+      {
+        std::lock_guard lock(mutex_);
+        handler = handler_;
+      }
+      if (handler && (*handler)(sample)) continue;
       bool wake;
       {
         std::lock_guard lock(mutex_);
-        queue_.push_back(sample);
+        queue_.push_back(std::move(sample));
         wake = queue_.size() >= wake_at_;
       }
       if (wake) cv_.notify_all();
@@ -133,10 +161,12 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   OnSample on_sample_;
   OnMatch on_match_;
+  std::shared_ptr<const Handler> handler_;  // mutex_
   std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<T> queue_;
   bool interrupted_ = false;
+  bool poked_ = false;
   std::size_t wake_at_ = 1;  // queue length at which a new sample wakes waiters (mutex_)
   std::atomic<int> matched_{0};
   std::atomic<int> ever_matched_{0};

@@ -68,9 +68,13 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
   ControlWriter<msg::FederateHello> hello_w(participant, control::kHello, QosClass::kDurableLatest);
   ControlReader<msg::ScenarioDistribution> scenario_r(participant, control::kScenario,
                                                       QosClass::kDurableLatest);
-  ControlReader<msg::Roster> roster_r(participant, control::kRoster, QosClass::kDurableLatest);
   ControlReader<msg::RunState> state_r(participant, control::kRunState, QosClass::kDurableLatest);
+  // The grant fast path's lock and its off switch outlive the readers whose handlers use them.
+  std::mutex step_mutex;
+  bool stepping_closed = false;  // guarded by step_mutex
   ControlReader<msg::StepGrant> grant_r(participant, control::kGrant, QosClass::kStream);
+  // After grant_r, so that its handler (which pokes grant_r) goes first.
+  ControlReader<msg::Roster> roster_r(participant, control::kRoster, QosClass::kDurableLatest);
   ControlWriter<msg::StepDone> done_w(participant, control::kDone, QosClass::kStream);
   ControlWriter<msg::FederateReport> report_w(participant, control::kReport,
                                               QosClass::kDurableLatest);
@@ -143,20 +147,20 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
              hello.outputs().size());
 
   const std::int64_t dt = cfg.federation.step_ns;
-  const auto step_deadline = std::chrono::nanoseconds(cfg.federation.step_deadline_ns);
+  // Inputs are given up on a little before the orchestrator's step deadline, so that this
+  // federate can still say what is missing (log and report) before it is declared lost.
+  const auto input_deadline = std::chrono::nanoseconds(cfg.federation.step_deadline_ns) * 9 / 10;
   const std::vector<std::string> inputs = ports.input_topics();
   const std::vector<std::string> outputs = ports.output_topics();
   std::uint32_t ready_version = 0;
   std::optional<msg::Roster> roster;
   std::optional<Expected> expected;
-  bool admitted = false;
-  bool was_member_before = false;
   std::uint64_t steps_done = 0;
+  std::string failure;
+  int exit_status = kExitFinished;
   std::string last_status;  // the status text last sent on a done
   // The status text is for a display refreshed twice a second: ask for it at most every 250 ms.
   auto next_status_at = std::chrono::steady_clock::now();
-  std::string failure;
-  int exit_status = kExitFinished;
   auto matched_all = [&] {
     if (grant_r.matched() < 1) return false;
     for (const auto& [t, n] : expected->readers)
@@ -166,98 +170,38 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     return true;
   };
 
-  for (;;) {
-    if (signal) {
-      log_->warn("interrupted by signal {}", signal.load());
-      failure = "interrupted";
-      exit_status = kExitInterrupted;
-      break;
-    }
-    // Roster updates: match endpoints, then say ready.
-    for (auto& r : roster_r.take_all())
-      if (r.run_id() == run_id) roster = r, expected.reset();
-    if (roster && roster->version() != ready_version) {
-      bool listed = false;
-      for (const auto& e : roster->entries()) listed = listed || (e.name() == name_ && e.token() == token_);
-      if (listed) {
-        if (!expected) expected = expected_from(*roster, name_, inputs, outputs);
-        if (matched_all()) {
-          ready_version = roster->version();
-          hello.roster_version(ready_version);
-          hello_w.write(hello);
-          log_->debug("endpoints matched for roster {}", ready_version);
-        }
-      }
-    }
-    auto grant = grant_r.next(roster && ready_version != roster->version() ? 5ms : 100ms);
-    if (!grant) {
-      bool ended = false;
-      for (const auto& st : state_r.take_all()) {
-        if (st.run_id() != run_id) continue;
-        if (st.phase() == msg::PHASE_FINISHED || st.phase() == msg::PHASE_ABORTED) {
-          ended = true;
-          if (st.phase() == msg::PHASE_ABORTED) {
-            exit_status = kExitAborted;
-            failure = "run aborted: " + st.reason().to_string();
-          }
-          log_->info("run {}: {}", st.phase() == msg::PHASE_FINISHED ? "finished" : "aborted",
-                     st.reason().to_string());
-        }
-      }
-      if (ended) break;
-      if (grant_r.ever_matched() > 0 && grant_r.matched() == 0) {
-        log_->error("lost the orchestrator (its DDS participant is gone)");
-        failure = "orchestrator lost";
-        exit_status = kExitOrchestratorLost;
-        break;
-      }
-      if (grant_r.ever_matched() == 0 && Clock::now() > join_deadline) {
-        log_->error("no orchestrator matched within the join timeout");
-        exit_status = kExitOrchestratorLost;
-        failure = "no orchestrator";
-        break;
-      }
-      continue;
-    }
-    if (grant->run_id() != run_id) continue;
-    std::uint32_t incarnation = 0;
-    for (const auto& m : grant->members())
-      if (m.name() == name_ && m.token() == token_) incarnation = m.incarnation();
-    if (incarnation == 0) {
-      if (admitted) {
-        log_->error("dropped from the federation by the orchestrator at step {}", grant->step());
-        failure = "dropped";
-        exit_status = kExitAborted;
-        break;
-      }
-      for (const auto& m : grant->members()) was_member_before = was_member_before || m.name() == name_;
-      continue;
-    }
-    if (!admitted) {
-      admitted = true;
-      ports.set_incarnation(incarnation);
-      ports.set_late_joiner(grant->step() > 0);
-      log_->info("admitted at step {} as incarnation {}", grant->step(), incarnation);
-    }
+  // Steps run in one of two threads, never both at once (`step_mutex`):
+  // - the fast path, in the DDS listener thread that received the grant: when this federate is
+  //   already admitted and every input the grant counts has arrived (on one host the samples of
+  //   the previous step are in the same shared-memory port ahead of the grant, so this is the
+  //   usual case), the step runs there and the done is written from there: no hand-off to the
+  //   main thread, one wake-up per step fewer (docs/benchmarks.md "Federation");
+  // - the main loop below otherwise: first grant (admission), inputs still missing (the wait
+  //   must not block the thread that delivers them), a signal, a change of membership.
+  // The orchestrator grants a step of this federate only after its done of the previous one, so
+  // the federate's own steps cannot be reordered between the two paths.
+  enum class Verdict { kSkip, kRun, kMain };
+  bool admitted = false;
+  std::uint32_t incarnation = 0;
+  auto classify = [&](const msg::StepGrant& g, std::uint32_t* inc) {
+    if (g.run_id() != run_id) return Verdict::kSkip;
+    *inc = 0;
+    for (const auto& m : g.members())
+      if (m.name() == name_ && m.token() == token_) *inc = m.incarnation();
+    if (*inc == 0 || !admitted || *inc != incarnation) return Verdict::kMain;
+    if (g.final_step()) return federate->wants_final_step() ? Verdict::kRun : Verdict::kSkip;
+    if (g.step() % static_cast<std::uint64_t>(cfg.period) != 0) return Verdict::kSkip;
+    return Verdict::kRun;
+  };
+  // Runs one step of this federate and writes its done; on failure sets `failure`/`exit_status`
+  // and returns false. Called with step_mutex held.
+  auto execute = [&](const msg::StepGrant& g, std::uint32_t inc) {
     StepContext ctx;
-    ctx.step = grant->step();
-    ctx.t_ns = static_cast<std::int64_t>(grant->step()) * dt;
-    ctx.t_end_ns = ctx.t_ns + cfg.period * dt;
-    ctx.final_step = grant->final_step();
-    if (ctx.final_step) {
-      if (!federate->wants_final_step()) continue;
-      ctx.t_end_ns = ctx.t_ns;
-    } else if (grant->step() % static_cast<std::uint64_t>(cfg.period) != 0) {
-      continue;
-    }
-    for (const auto& c : grant->commands()) ctx.commands.push_back(c);
-    std::string missing;
-    if (!ports.wait_complete(*grant, step_deadline.count(), &missing)) {
-      log_->error("step {}: inputs incomplete after the step deadline: {}", ctx.step, missing);
-      failure = "inputs incomplete: " + missing;
-      exit_status = kExitAborted;
-      break;
-    }
+    ctx.step = g.step();
+    ctx.t_ns = static_cast<std::int64_t>(g.step()) * dt;
+    ctx.t_end_ns = g.final_step() ? ctx.t_ns : ctx.t_ns + cfg.period * dt;
+    ctx.final_step = g.final_step();
+    for (const auto& c : g.commands()) ctx.commands.push_back(c);
     try {
       ports.set_step(&ctx);
       federate->step(ctx);
@@ -267,19 +211,19 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
       log_->error("step {} failed: {}", ctx.step, e.what());
       failure = std::string("step failed: ") + e.what();
       exit_status = kExitAborted;
-      break;
+      return false;
     }
     ++steps_done;
     msg::StepDone done;
     done.name(name_);
     done.token(token_);
-    done.incarnation(incarnation);
+    done.incarnation(inc);
     done.step(ctx.step);
     for (const auto& [topic, count] : ports.published_counts()) {
       msg::WriterCount wc;
       wc.topic(topic);
       wc.source(name_);
-      wc.incarnation(incarnation);
+      wc.incarnation(inc);
       wc.count(count);
       done.counts().push_back(wc);
     }
@@ -301,6 +245,136 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     if (notice.size() > 199) notice.resize(199);
     done.notice(notice);
     done_w.write(done);
+    return true;
+  };
+  // Makes the fast path inert before anything it uses (ports, federate, done_w) goes away, also
+  // when run() is left by an exception.
+  struct CloseFastPath {
+    std::mutex& mutex;
+    bool& closed;
+    ~CloseFastPath() {
+      std::lock_guard lock(mutex);
+      closed = true;
+    }
+  } close_fast_path{step_mutex, stepping_closed};
+  grant_r.set_handler([&](const msg::StepGrant& g) {
+    std::unique_lock lock(step_mutex, std::try_to_lock);
+    // Busy (the main loop is in a step or waiting for its inputs) or closed: queue it.
+    if (!lock.owns_lock() || stepping_closed || signal || !cfg.federation.step_in_receive_thread)
+      return false;
+    std::uint32_t inc = 0;
+    switch (classify(g, &inc)) {
+      case Verdict::kSkip: return true;
+      case Verdict::kMain: return false;
+      case Verdict::kRun: break;
+    }
+    if (!ports.wait_complete(g, 0, nullptr)) return false;
+    if (!execute(g, inc)) {
+      stepping_closed = true;  // the main loop sees the failure at its next wake-up
+      grant_r.poke();
+    }
+    return true;
+  });
+  // A new roster must be looked at promptly (rejoin), not at the main loop's next idle wake-up.
+  roster_r.set_handler([&](const msg::Roster&) {
+    grant_r.poke();
+    return false;
+  });
+
+  for (;;) {
+    {
+      std::lock_guard lock(step_mutex);
+      if (!failure.empty()) break;  // a step failed in the fast path
+      if (signal) {
+        log_->warn("interrupted by signal {}", signal.load());
+        failure = "interrupted";
+        exit_status = kExitInterrupted;
+        break;
+      }
+    }
+    // Roster updates: match endpoints, then say ready.
+    for (auto& r : roster_r.take_all())
+      if (r.run_id() == run_id) roster = r, expected.reset();
+    if (roster && roster->version() != ready_version) {
+      bool listed = false;
+      for (const auto& e : roster->entries()) listed = listed || (e.name() == name_ && e.token() == token_);
+      if (listed) {
+        if (!expected) expected = expected_from(*roster, name_, inputs, outputs);
+        if (matched_all()) {
+          ready_version = roster->version();
+          hello.roster_version(ready_version);
+          hello_w.write(hello);
+          log_->debug("endpoints matched for roster {}", ready_version);
+        }
+      }
+    }
+    auto grant = grant_r.next(roster && ready_version != roster->version() ? 5ms : 100ms);
+    if (!grant) {
+      std::lock_guard lock(step_mutex);  // a step may be running in the fast path
+      bool ended = false;
+      for (const auto& st : state_r.take_all()) {
+        if (st.run_id() != run_id) continue;
+        if (st.phase() == msg::PHASE_FINISHED || st.phase() == msg::PHASE_ABORTED) {
+          ended = true;
+          if (st.phase() == msg::PHASE_ABORTED) {
+            exit_status = kExitAborted;
+            failure = "run aborted: " + st.reason().to_string();
+          }
+          log_->info("run {}: {}", st.phase() == msg::PHASE_FINISHED ? "finished" : "aborted",
+                     st.reason().to_string());
+        }
+      }
+      if (ended) {
+        stepping_closed = true;
+        break;
+      }
+      if (grant_r.ever_matched() > 0 && grant_r.matched() == 0) {
+        log_->error("lost the orchestrator (its DDS participant is gone)");
+        failure = "orchestrator lost";
+        exit_status = kExitOrchestratorLost;
+        break;
+      }
+      if (grant_r.ever_matched() == 0 && Clock::now() > join_deadline) {
+        log_->error("no orchestrator matched within the join timeout");
+        exit_status = kExitOrchestratorLost;
+        failure = "no orchestrator";
+        break;
+      }
+      continue;
+    }
+    std::unique_lock lock(step_mutex);
+    std::uint32_t inc = 0;
+    const Verdict verdict = classify(*grant, &inc);
+    if (verdict == Verdict::kSkip) continue;
+    if (inc == 0) {
+      if (admitted) {
+        log_->error("dropped from the federation by the orchestrator at step {}", grant->step());
+        failure = "dropped";
+        exit_status = kExitAborted;
+        break;
+      }
+      continue;  // not (yet) a member
+    }
+    if (!admitted || inc != incarnation) {
+      admitted = true;
+      incarnation = inc;
+      ports.set_incarnation(inc);
+      ports.set_late_joiner(grant->step() > 0);
+      log_->info("admitted at step {} as incarnation {}", grant->step(), inc);
+      if (classify(*grant, &inc) == Verdict::kSkip) continue;
+    }
+    std::string missing;
+    if (!ports.wait_complete(*grant, input_deadline.count(), &missing)) {
+      log_->error("step {}: inputs incomplete after the step deadline: {}", grant->step(), missing);
+      failure = "inputs incomplete: " + missing;
+      exit_status = kExitAborted;
+      break;
+    }
+    if (!execute(*grant, inc)) break;
+  }
+  {
+    std::lock_guard lock(step_mutex);
+    stepping_closed = true;  // no step in the listener thread from here on
   }
 
   std::string stats = "{}";
@@ -326,7 +400,6 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
   transport.close();
   log_->info("leaving: {} steps, {} samples, digest {:016x}{}", steps_done,
              ports.samples_published(), ports.digest(), failure.empty() ? "" : " (" + failure + ")");
-  (void)was_member_before;
   return exit_status;
 }
 

@@ -116,6 +116,42 @@ TEST(Federation, RepeatedAndRealtimeAndInProcessRunsAreIdentical) {
             s4["federates"]["recorder"]["stats"]["rows_digest"]);
 }
 
+// Six federates all-to-all (each reads every other one's 128-byte blob and folds it into what it
+// publishes next): with steps in the grant's receive thread (the default), with steps in each
+// process's main loop, and in one process. Every blob must arrive (5 x 2999 = 14 995 per
+// federate; the last step's are not read by anyone) and the three runs must be bit-identical.
+// Before the key-hash lock (federates/dds/types.h), main-loop steps lost a sample now and then:
+// runs of this size aborted at the completeness check or differed in digest.
+TEST(Federation, AllToAllIsCompleteAndIdenticalWhicheverThreadSteps) {
+  TempDir dir("alltoall");
+  auto blobs = [](int domain, const std::string& thread) {
+    std::string y = "name: alltoall\nseed: 1\nfederation:\n  domain: " + std::to_string(domain) +
+                    "\n  step: 10ms\n  duration: 30s\n  pacing: afap\n  join_timeout: 30s\n"
+                    "  step_thread: " + thread + "\nfederates:\n";
+    for (int i = 0; i < 6; ++i) y += "  blob/f" + std::to_string(i) + ": {period: 1}\n";
+    return y;
+  };
+  auto receive = dir.file("receive.yaml", blobs(152, "receive"));
+  auto main_loop = dir.file("main.yaml", blobs(153, "main"));
+  ASSERT_EQ(run_skyfed({"run", receive, "--out", dir.path() + "/r", "--quiet"}, dir.path() + "/log"), 0)
+      << read_text(dir.path() + "/log");
+  ASSERT_EQ(run_skyfed({"run", main_loop, "--out", dir.path() + "/m", "--quiet"}, dir.path() + "/log"), 0)
+      << read_text(dir.path() + "/log");
+  ASSERT_EQ(run_skyfed({"run", receive, "--out", dir.path() + "/i", "--in-process", "--quiet"},
+                       dir.path() + "/log"),
+            0);
+  auto r = summary(dir.path() + "/r"), m = summary(dir.path() + "/m"), i = summary(dir.path() + "/i");
+  for (auto* s : {&r, &m, &i}) {
+    EXPECT_EQ((*s)["outcome"], "finished") << (*s)["reason"];
+    for (int f = 0; f < 6; ++f) {
+      const std::string n = "blob/f" + std::to_string(f);
+      EXPECT_EQ((*s)["federates"][n]["stats"]["received"], 5 * 2999) << n;
+    }
+  }
+  EXPECT_EQ(r["digest"], m["digest"]);
+  EXPECT_EQ(r["digest"], i["digest"]);
+}
+
 TEST(Federation, KilledFederateUnderAbortStopsTheRunAndIsNamed) {
   TempDir dir("abort");
   auto scenario = dir.file("s.yaml", counters_scenario(114, "30s", "afap", "", "abort", "local", "3s"));

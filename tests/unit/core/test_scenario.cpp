@@ -56,6 +56,17 @@ TEST(Scenario, ParsesPeriodsHostsAndDefaults) {
   EXPECT_EQ(f.federates[2].period, 1);
   EXPECT_EQ(f.pacing, Pacing::kAfap);
   EXPECT_EQ(f.on_federate_loss, LossPolicy::kAbort);
+  EXPECT_TRUE(f.step_in_receive_thread);
+}
+
+TEST(Scenario, StepThreadMainOrReceive) {
+  EXPECT_FALSE(parse(with(kGood, "  duration: 2s\n", "  duration: 2s\n  step_thread: main\n"))
+                   .step_in_receive_thread);
+  EXPECT_TRUE(parse(with(kGood, "  duration: 2s\n", "  duration: 2s\n  step_thread: receive\n"))
+                  .step_in_receive_thread);
+  auto e = error_of(with(kGood, "  duration: 2s\n", "  duration: 2s\n  step_thread: listener\n"));
+  EXPECT_EQ(e.key_path(), "federation.step_thread");
+  EXPECT_NE(e.expected().find("receive, main"), std::string::npos);
 }
 
 TEST(Scenario, UnknownTopLevelKey) {
