@@ -193,27 +193,9 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     if (g.step() % static_cast<std::uint64_t>(cfg.period) != 0) return Verdict::kSkip;
     return Verdict::kRun;
   };
-  // Runs one step of this federate and writes its done; on failure sets `failure`/`exit_status`
-  // and returns false. Called with step_mutex held.
-  auto execute = [&](const msg::StepGrant& g, std::uint32_t inc) {
-    StepContext ctx;
-    ctx.step = g.step();
-    ctx.t_ns = static_cast<std::int64_t>(g.step()) * dt;
-    ctx.t_end_ns = g.final_step() ? ctx.t_ns : ctx.t_ns + cfg.period * dt;
-    ctx.final_step = g.final_step();
-    for (const auto& c : g.commands()) ctx.commands.push_back(c);
-    try {
-      ports.set_step(&ctx);
-      federate->step(ctx);
-      ports.set_step(nullptr);
-    } catch (const std::exception& e) {
-      ports.set_step(nullptr);
-      log_->error("step {} failed: {}", ctx.step, e.what());
-      failure = std::string("step failed: ") + e.what();
-      exit_status = kExitAborted;
-      return false;
-    }
-    ++steps_done;
+  // The done of a step just run: cumulative counts, digest, status (at most every 250 ms),
+  // end request and notice.
+  auto write_done = [&](const StepContext& ctx, std::uint32_t inc) {
     msg::StepDone done;
     done.name(name_);
     done.token(token_);
@@ -245,6 +227,38 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     if (notice.size() > 199) notice.resize(199);
     done.notice(notice);
     done_w.write(done);
+  };
+  // Runs one step of this federate and writes its done; on failure sets `failure`/`exit_status`
+  // and returns false. Called with step_mutex held, from either thread: nothing may escape (in
+  // the fast path an exception would unwind into the DDS listener).
+  auto execute = [&](const msg::StepGrant& g, std::uint32_t inc) {
+    StepContext ctx;
+    ctx.step = g.step();
+    ctx.t_ns = static_cast<std::int64_t>(g.step()) * dt;
+    ctx.t_end_ns = g.final_step() ? ctx.t_ns : ctx.t_ns + cfg.period * dt;
+    ctx.final_step = g.final_step();
+    for (const auto& c : g.commands()) ctx.commands.push_back(c);
+    try {
+      ports.set_step(&ctx);
+      federate->step(ctx);
+      ports.set_step(nullptr);
+    } catch (const std::exception& e) {
+      ports.set_step(nullptr);
+      log_->error("step {} failed: {}", ctx.step, e.what());
+      failure = std::string("step failed: ") + e.what();
+      exit_status = kExitAborted;
+      return false;
+    }
+    ++steps_done;
+    try {
+      write_done(ctx, inc);
+    } catch (const std::exception& e) {
+      // E.g. the writer's history stayed full for the whole blocking time.
+      log_->error("step {}: its done could not be written: {}", ctx.step, e.what());
+      failure = std::string("done not written: ") + e.what();
+      exit_status = kExitAborted;
+      return false;
+    }
     return true;
   };
   // Makes the fast path inert before anything it uses (ports, federate, done_w) goes away, also
@@ -263,12 +277,16 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     if (!lock.owns_lock() || stepping_closed || signal || !cfg.federation.step_in_receive_thread)
       return false;
     std::uint32_t inc = 0;
-    switch (classify(g, &inc)) {
-      case Verdict::kSkip: return true;
-      case Verdict::kMain: return false;
-      case Verdict::kRun: break;
+    try {
+      switch (classify(g, &inc)) {
+        case Verdict::kSkip: return true;
+        case Verdict::kMain: return false;
+        case Verdict::kRun: break;
+      }
+      if (!ports.wait_complete(g, 0, nullptr)) return false;
+    } catch (const std::exception&) {
+      return false;  // let the main loop meet it
     }
-    if (!ports.wait_complete(g, 0, nullptr)) return false;
     if (!execute(g, inc)) {
       stepping_closed = true;  // the main loop sees the failure at its next wake-up
       grant_r.poke();
