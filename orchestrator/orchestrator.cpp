@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -78,6 +79,25 @@ struct Orchestrator::Impl {
   std::map<std::string, std::string> done_writer_names;  // publication handle -> name
   std::set<std::string> lost;                           // names whose done writer went away
 
+  // The express lane (docs/protocol.md "Threads of the orchestrator"): in an afap run with nothing
+  // for the main loop to decide, the grant of step k+1 is written from the DDS receive thread
+  // the moment the last done of step k arrives, instead of after the main loop has woken up. It
+  // keeps its own copy of the members (with the counts of their dones) so that the grant is the
+  // one the main loop would have written; the main loop still reads every done.
+  struct Express {
+    std::mutex mutex;
+    bool armed = false;
+    std::uint64_t step = 0;             // the step whose dones it is collecting
+    std::set<std::string> waiting;      // members still to report for that step
+    std::map<std::string, Member> members;
+    std::uint64_t total = 0;            // steps of the run: the last one is left to the main loop
+    bool sent = false;                  // it wrote the grant of `sent_step`
+    std::uint64_t sent_step = 0;
+    std::uint64_t grants = 0;           // how many it wrote (summary.json: express_grants)
+  } express;
+  const std::atomic<int>* run_signal = nullptr;
+  std::deque<msg::StepDone> early_dones;  // main loop: dones of a step after the one it reads
+
   msg::RunState state;
   std::vector<msg::RunCommand> pending_commands;
   std::uint64_t last_command_id = 0;
@@ -127,6 +147,10 @@ struct Orchestrator::Impl {
           auto it = done_writer_names.find(handle_key(st.last_publication_handle));
           if (it != done_writer_names.end()) lost.insert(it->second);
         });
+    done_r->set_handler([this](const msg::StepDone& d) {
+      express_on_done(d);
+      return false;  // the main loop reads every done
+    });
     report_r = std::make_unique<dds::ControlReader<msg::FederateReport>>(
         p, dds::control::kReport, QosClass::kDurableLatest);
     command_r = std::make_unique<dds::ControlReader<msg::RunCommand>>(p, dds::control::kCommand,
@@ -241,6 +265,97 @@ struct Orchestrator::Impl {
       }
       publish_state(paused ? msg::PHASE_PAUSED : msg::PHASE_RUNNING, state.step(), "");
     }
+  }
+
+  // Members that must report for `step` (all whose period divides it; at the drain step those
+  // that want it).
+  static std::set<std::string> scheduled(const std::map<std::string, Member>& ms,
+                                         std::uint64_t step, bool final_step) {
+    std::set<std::string> out;
+    for (const auto& [n, m] : ms)
+      if (final_step ? m.wants_final : step % static_cast<std::uint64_t>(m.period) == 0)
+        out.insert(n);
+    return out;
+  }
+
+  void write_grant(const std::map<std::string, Member>& ms, std::uint64_t step, bool final_step,
+                   const std::vector<msg::RunCommand>& commands) {
+    msg::StepGrant g;
+    g.run_id(run_id);
+    g.step(step);
+    g.t_ns(static_cast<std::int64_t>(step) * fed.step_ns);
+    g.final_step(final_step);
+    for (const auto& [n, m] : ms) {
+      msg::Member mm;
+      mm.name(n);
+      mm.token(m.token);
+      mm.incarnation(m.incarnation);
+      g.members().push_back(mm);
+      for (const auto& [topic, count] : m.counts) {
+        msg::WriterCount wc;
+        wc.topic(topic);
+        wc.source(n);
+        wc.incarnation(m.incarnation);
+        wc.count(count);
+        g.counts().push_back(wc);
+      }
+    }
+    for (const auto& c : commands) g.commands().push_back(c);
+    grant_w->write(g);
+  }
+
+  // Lets the express lane write the grant after `step` if nothing intervenes (called by the
+  // main loop just before it writes the grant of `step`).
+  void arm_express(std::uint64_t step) {
+    std::lock_guard lock(express.mutex);
+    express.armed = fed.pacing == core::Pacing::kAfap && !paused && !stop_requested &&
+                    pending_join.empty();
+    express.step = step;
+    express.members = members;
+    express.waiting = scheduled(members, step, false);
+    express.total = result.steps_total;
+    express.sent = false;
+  }
+  void disarm_express() {
+    std::lock_guard lock(express.mutex);
+    express.armed = false;
+  }
+  // Whether the express lane wrote the grant of `step`.
+  bool express_sent(std::uint64_t step) {
+    std::lock_guard lock(express.mutex);
+    return express.sent && express.sent_step >= step;  // it may be a step or more ahead
+  }
+
+  // In the done reader's listener, before the done is queued for the main loop.
+  void express_on_done(const msg::StepDone& d) {
+    std::lock_guard lock(express.mutex);
+    if (!express.armed || d.step() != express.step) return;
+    const std::string n = d.name().to_string();
+    auto it = express.members.find(n);
+    if (!express.waiting.count(n) || it == express.members.end() || it->second.token != d.token())
+      return;
+    for (const auto& wc : d.counts()) it->second.counts[wc.topic().to_string()] = wc.count();
+    express.waiting.erase(n);
+    // Anything the main loop must decide on stops the lane: it then grants the next step itself.
+    if (!d.end_request().to_string().empty()) express.armed = false;
+    if (!express.waiting.empty() || !express.armed) return;
+    const std::uint64_t next = express.step + 1;
+    bool clear = next < express.total && !(run_signal && *run_signal) && command_r &&
+                 command_r->empty() && hello_r && hello_r->empty();
+    if (clear) {
+      std::lock_guard lost_lock(lost_mutex);
+      for (const auto& l : lost) clear = clear && !express.members.count(l);
+    }
+    if (!clear) {
+      express.armed = false;
+      return;
+    }
+    write_grant(express.members, next, false, {});
+    ++express.grants;
+    express.sent = true;
+    express.sent_step = next;
+    express.step = next;
+    express.waiting = scheduled(express.members, next, false);
   }
 
   // Drops `name` from the barrier (continue policy).
@@ -468,18 +583,26 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
   bool aborted = false;
 
   auto wait_dones = [&](std::uint64_t step, bool final_step) -> bool {
-    std::set<std::string> waiting;
-    for (const auto& [n, m] : members) {
-      if (final_step ? m.wants_final : step % static_cast<std::uint64_t>(m.period) == 0)
-        waiting.insert(n);
-    }
+    std::set<std::string> waiting = scheduled(members, step, final_step);
     auto deadline = Clock::now() + std::chrono::nanoseconds(fed.step_deadline_ns);
+    // Dones of this step that came in while the previous one was still being read (the express
+    // lane had already granted this step).
+    std::deque<msg::StepDone> pending;
+    pending.swap(early_dones);
     while (!waiting.empty()) {
       // One wake-up when all the awaited dones are in (or at 50 ms to look for lost federates).
-      auto dones = done_r->take_at_least(
-          waiting.size(), std::chrono::duration_cast<std::chrono::nanoseconds>(
-                              std::min<Clock::duration>(deadline - Clock::now(), 50ms)));
+      std::deque<msg::StepDone> dones;
+      if (!pending.empty())
+        dones.swap(pending);
+      else
+        dones = done_r->take_at_least(
+            waiting.size(), std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                std::min<Clock::duration>(deadline - Clock::now(), 50ms)));
       for (const auto& d : dones) {
+        if (d.step() > step && !final_step) {
+          early_dones.push_back(d);  // of a step the express lane granted already
+          continue;
+        }
         const std::string n = d.name().to_string();
         if (d.step() == step && waiting.count(n) && is_member_token(n, d.token())) {
           auto& m = members[n];
@@ -509,6 +632,9 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
       if (late)
         for (const auto& n : waiting) gone.insert(n);
       if (gone.empty()) continue;
+      // A late done must not let the express lane grant the next step with a member that is
+      // being dropped (or in a run that is aborting).
+      disarm_express();
       for (const auto& n : gone) {
         const std::string why = late && waiting.count(n)
                                     ? "missed the step deadline (" +
@@ -531,32 +657,38 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
   };
 
   auto grant = [&](std::uint64_t step, bool final_step) {
-    msg::StepGrant g;
-    g.run_id(run_id);
-    g.step(step);
-    g.t_ns(static_cast<std::int64_t>(step) * fed.step_ns);
-    g.final_step(final_step);
-    for (const auto& [n, m] : members) {
-      msg::Member mm;
-      mm.name(n);
-      mm.token(m.token);
-      mm.incarnation(m.incarnation);
-      g.members().push_back(mm);
-      for (const auto& [topic, count] : m.counts) {
-        msg::WriterCount wc;
-        wc.topic(topic);
-        wc.source(n);
-        wc.incarnation(m.incarnation);
-        wc.count(count);
-        g.counts().push_back(wc);
-      }
-    }
-    for (auto& c : pending_commands) g.commands().push_back(c);
+    write_grant(members, step, final_step, pending_commands);
     pending_commands.clear();
-    grant_w->write(g);
   };
 
+  // After the dones of step k: count it, end the run on a federate's request, show progress.
+  auto step_completed = [&]() -> bool {
+    ++k;
+    result.steps_completed = k;
+    if (!end_request.empty()) {
+      stop_reason = end_request;
+      log->info("{} asked to end the run after step {}", end_request, k - 1);
+      return false;
+    }
+    if (progress && Clock::now() - last_progress > 500ms) {
+      last_progress = Clock::now();
+      std::map<std::string, std::string> statuses;
+      for (const auto& [n, m] : members) statuses[n] = m.status;
+      progress(progress_line(static_cast<std::int64_t>(k) * fed.step_ns, fed.duration_ns,
+                             std::chrono::duration<double>(Clock::now() - run_wall_start).count(),
+                             paused ? "paused" : "running", statuses));
+    }
+    return true;
+  };
+
+  run_signal = &signal;
   while (k < total) {
+    if (express_sent(k)) {
+      // Granted by the express lane the moment step k-1 completed: nothing to decide between
+      // the steps (it stops itself on a signal, a command, a hello, a loss or an end request).
+      if (!wait_dones(k, false) || !step_completed()) break;
+      continue;
+    }
     if (signal && !stop_requested) {
       stop_requested = true;
       log->warn("interrupted (signal {}): stopping cleanly", signal.load());
@@ -601,23 +733,14 @@ RunResult Orchestrator::Impl::run(std::atomic<int>& signal, const ProgressFn& pr
         }
       }
     }
+    arm_express(k);
     grant(k, false);
-    if (!wait_dones(k, false)) break;
-    ++k;
-    result.steps_completed = k;
-    if (!end_request.empty()) {
-      stop_reason = end_request;
-      log->info("{} asked to end the run after step {}", end_request, k - 1);
-      break;
-    }
-    if (progress && Clock::now() - last_progress > 500ms) {
-      last_progress = Clock::now();
-      std::map<std::string, std::string> statuses;
-      for (const auto& [n, m] : members) statuses[n] = m.status;
-      progress(progress_line(static_cast<std::int64_t>(k) * fed.step_ns, fed.duration_ns,
-                             std::chrono::duration<double>(Clock::now() - run_wall_start).count(),
-                             paused ? "paused" : "running", statuses));
-    }
+    if (!wait_dones(k, false) || !step_completed()) break;
+  }
+  disarm_express();
+  {
+    std::lock_guard lock(express.mutex);
+    result.express_grants = express.grants;
   }
   result.running_wall_s = std::chrono::duration<double>(Clock::now() - run_wall_start).count();
   if (aborted) {

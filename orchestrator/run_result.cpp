@@ -72,6 +72,7 @@ void write_summary(const RunResult& r, const std::string& path) {
   j["step_wall_us"] = r.steps_completed ? r.running_wall_s * 1e6 / r.steps_completed : 0.0;
   j["max_rss_kb"] = r.max_rss_kb;
   j["overruns"] = {{"count", r.overruns}, {"max_late_ms", r.max_late_ms}};
+  j["express_grants"] = r.express_grants;
   j["digest"] = hex64(r.overall_digest());
   auto& feds = j["federates"];
   feds = nlohmann::ordered_json::object();

@@ -43,6 +43,7 @@ struct RunResult {
   double running_wall_s = 0;  // wall time of the stepping alone (no start-up, no drain)
   long max_rss_kb = 0;        // peak resident memory of the orchestrator process
   std::uint64_t overruns = 0;
+  std::uint64_t express_grants = 0;  // grants written by the orchestrator's express lane
   double max_late_ms = 0;
   std::map<std::string, FederateResult> federates;
   std::vector<std::string> commands;

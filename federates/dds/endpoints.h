@@ -85,6 +85,10 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
     out.swap(queue_);
     return out;
   }
+  bool empty() {
+    std::lock_guard lock(mutex_);
+    return queue_.empty();
+  }
   std::deque<T> take_all() {
     std::lock_guard lock(mutex_);
     std::deque<T> out;

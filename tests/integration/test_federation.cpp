@@ -97,6 +97,10 @@ TEST(Federation, RepeatedAndRealtimeAndInProcessRunsAreIdentical) {
   auto s1 = summary(dir.path() + "/r1"), s2 = summary(dir.path() + "/r2"),
        s3 = summary(dir.path() + "/r3"), s4 = summary(dir.path() + "/r4");
   EXPECT_EQ(s3["pacing"], "realtime");
+  // Grants of afap runs mostly come from the express lane, a realtime run's all from the main
+  // loop: the equal digests and rows below hold for both.
+  EXPECT_GT(s1["express_grants"].get<int>(), 0);
+  EXPECT_EQ(s3["express_grants"].get<int>(), 0);
   EXPECT_GE(s3["wall_time_s"].get<double>(), 0.95);  // it really was paced
   EXPECT_EQ(s1["digest"], s2["digest"]);
   EXPECT_EQ(s1["digest"], s3["digest"]);
@@ -150,6 +154,9 @@ TEST(Federation, AllToAllIsCompleteAndIdenticalWhicheverThreadSteps) {
   }
   EXPECT_EQ(r["digest"], m["digest"]);
   EXPECT_EQ(r["digest"], i["digest"]);
+  // The orchestrator's express lane granted steps in both process runs (nothing intervened).
+  EXPECT_GT(r["express_grants"].get<int>(), 0);
+  EXPECT_GT(m["express_grants"].get<int>(), 0);
 }
 
 TEST(Federation, KilledFederateUnderAbortStopsTheRunAndIsNamed) {
