@@ -90,9 +90,7 @@ struct Orchestrator::Impl {
     std::uint64_t step = 0;             // the step whose dones it is collecting
     std::set<std::string> waiting;      // members still to report for that step
     std::map<std::string, Member> members;
-    std::uint64_t total = 0;            // steps of the run: the last one is left to the main loop
-    bool sent = false;                  // it wrote the grant of `sent_step`
-    std::uint64_t sent_step = 0;
+    std::uint64_t sent_step = 0;        // the last grant it wrote (0: none; it never grants 0)
     std::uint64_t grants = 0;           // how many it wrote (summary.json: express_grants)
   } express;
   const std::atomic<int>* run_signal = nullptr;
@@ -313,8 +311,7 @@ struct Orchestrator::Impl {
     express.step = step;
     express.members = members;
     express.waiting = scheduled(members, step, false);
-    express.total = result.steps_total;
-    express.sent = false;
+    express.sent_step = 0;
   }
   void disarm_express() {
     std::lock_guard lock(express.mutex);
@@ -323,7 +320,7 @@ struct Orchestrator::Impl {
   // Whether the express lane wrote the grant of `step`.
   bool express_sent(std::uint64_t step) {
     std::lock_guard lock(express.mutex);
-    return express.sent && express.sent_step >= step;  // it may be a step or more ahead
+    return express.sent_step != 0 && express.sent_step >= step;  // it may be steps ahead
   }
 
   // In the done reader's listener, before the done is queued for the main loop.
@@ -340,7 +337,8 @@ struct Orchestrator::Impl {
     if (!d.end_request().to_string().empty()) express.armed = false;
     if (!express.waiting.empty() || !express.armed) return;
     const std::uint64_t next = express.step + 1;
-    bool clear = next < express.total && !(run_signal && *run_signal) && command_r &&
+    // The last step is left to the main loop (the drain follows it).
+    bool clear = next < result.steps_total && !(run_signal && *run_signal) && command_r &&
                  command_r->empty() && hello_r && hello_r->empty();
     if (clear) {
       std::lock_guard lost_lock(lost_mutex);
@@ -352,7 +350,6 @@ struct Orchestrator::Impl {
     }
     write_grant(express.members, next, false, {});
     ++express.grants;
-    express.sent = true;
     express.sent_step = next;
     express.step = next;
     express.waiting = scheduled(express.members, next, false);

@@ -17,8 +17,9 @@ struct DdsTransport::Listener : public fdds::DataReaderListener {
   // Fast DDS calls this from more than one thread: the transport's receive thread for remote
   // writers, and the writing thread itself for a writer of the same participant (a federate that
   // reads a topic it also writes gets its own samples that way; Ports drops them). The shared
-  // `buffer` is therefore taken under a lock: without it two takes interleaved and a sample was
-  // lost now and then (blob benchmark, main-thread steps; docs/protocol.md "Completeness").
+  // `buffer` is therefore taken under a lock, so that one take cannot overwrite another's sample
+  // before it is delivered. (The sample loss seen in the blob benchmark was the key-hash race of
+  // types.h, not this; docs/protocol.md "Threads of a federate process".)
   void on_data_available(fdds::DataReader* reader) override {
     std::lock_guard lock(mutex);
     fdds::SampleInfo info;

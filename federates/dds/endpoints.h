@@ -132,16 +132,16 @@ class ControlReader : public eprosima::fastdds::dds::DataReaderListener {
   std::condition_variable& cv() { return cv_; }
 
   void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+    std::shared_ptr<const Handler> handler;
+    {
+      std::lock_guard lock(mutex_);
+      handler = handler_;
+    }
     T sample;
     eprosima::fastdds::dds::SampleInfo info;
     while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
       if (!info.valid_data) continue;
       if (on_sample_) on_sample_(sample, info);
-      std::shared_ptr<const Handler> handler;
-      {
-        std::lock_guard lock(mutex_);
-        handler = handler_;
-      }
       if (handler && (*handler)(sample)) continue;
       bool wake;
       {

@@ -181,14 +181,13 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
   // The orchestrator grants a step of this federate only after its done of the previous one, so
   // the federate's own steps cannot be reordered between the two paths.
   enum class Verdict { kSkip, kRun, kMain };
-  bool admitted = false;
-  std::uint32_t incarnation = 0;
+  bool admitted = false;  // the incarnation it was admitted as is ports.incarnation()
   auto classify = [&](const msg::StepGrant& g, std::uint32_t* inc) {
     if (g.run_id() != run_id) return Verdict::kSkip;
     *inc = 0;
     for (const auto& m : g.members())
       if (m.name() == name_ && m.token() == token_) *inc = m.incarnation();
-    if (*inc == 0 || !admitted || *inc != incarnation) return Verdict::kMain;
+    if (*inc == 0 || !admitted || *inc != ports.incarnation()) return Verdict::kMain;
     if (g.final_step()) return federate->wants_final_step() ? Verdict::kRun : Verdict::kSkip;
     if (g.step() % static_cast<std::uint64_t>(cfg.period) != 0) return Verdict::kSkip;
     return Verdict::kRun;
@@ -342,10 +341,7 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
                      st.reason().to_string());
         }
       }
-      if (ended) {
-        stepping_closed = true;
-        break;
-      }
+      if (ended) break;
       if (grant_r.ever_matched() > 0 && grant_r.matched() == 0) {
         log_->error("lost the orchestrator (its DDS participant is gone)");
         failure = "orchestrator lost";
@@ -362,8 +358,7 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
     }
     std::unique_lock lock(step_mutex);
     std::uint32_t inc = 0;
-    const Verdict verdict = classify(*grant, &inc);
-    if (verdict == Verdict::kSkip) continue;
+    if (classify(*grant, &inc) == Verdict::kSkip) continue;
     if (inc == 0) {
       if (admitted) {
         log_->error("dropped from the federation by the orchestrator at step {}", grant->step());
@@ -373,9 +368,8 @@ int ProtocolClient::run(std::int64_t join_timeout_ns, const std::string& run_dir
       }
       continue;  // not (yet) a member
     }
-    if (!admitted || inc != incarnation) {
+    if (!admitted || inc != ports.incarnation()) {
       admitted = true;
-      incarnation = inc;
       ports.set_incarnation(inc);
       ports.set_late_joiner(grant->step() > 0);
       log_->info("admitted at step {} as incarnation {}", grant->step(), inc);

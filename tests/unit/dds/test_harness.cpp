@@ -47,59 +47,64 @@ msg::StepGrant grant_expecting(const std::string& source, std::uint64_t count) {
   return g;
 }
 
+// A Ports with one event input from writer "w", fed sequence numbers by hand.
 struct Reader {
   LocalHub hub;
   LocalTransport transport{hub};
   Ports ports{&transport, "reader"};
   Reader() { ports.events<msg::BlobSample>(kTopic); }
+  void receive(std::initializer_list<std::uint64_t> seqs) {
+    for (std::uint64_t s : seqs) ports.on_received(kTopic, header("w", s));
+  }
+  // Whether `count` samples of w are complete now (no wait).
+  bool complete(std::uint64_t count) {
+    return ports.wait_complete(grant_expecting("w", count), 0, nullptr);
+  }
+  // What the wait for `count` samples says is missing after 1 ms ("" if it was complete).
+  std::string missing(std::uint64_t count) {
+    std::string why;
+    return ports.wait_complete(grant_expecting("w", count), 1'000'000, &why) ? "" : why;
+  }
 };
 
 TEST(Completeness, AllSamplesFromTheFirstAreComplete) {
   Reader r;
-  for (std::uint64_t s = 1; s <= 3; ++s) r.ports.on_received(kTopic, header("w", s));
-  std::string missing;
-  EXPECT_TRUE(r.ports.wait_complete(grant_expecting("w", 3), 0, &missing)) << missing;
-  EXPECT_FALSE(r.ports.wait_complete(grant_expecting("w", 4), 1'000'000, &missing));
-  EXPECT_EQ(missing, "test.Blob from w: have 3 of 4");
+  r.receive({1, 2, 3});
+  EXPECT_TRUE(r.complete(3));
+  EXPECT_EQ(r.missing(4), "test.Blob from w: have 3 of 4");
 }
 
 // A later sample must not stand for a skipped one: before, the highest sequence number counted,
 // so a step could run without sample 3 (seen as nondeterministic digests in the blob benchmark).
 TEST(Completeness, AGapIsNotCompleteAndIsNamed) {
   Reader r;
-  for (std::uint64_t s : {1, 2, 4, 5}) r.ports.on_received(kTopic, header("w", s));
-  std::string missing;
-  EXPECT_TRUE(r.ports.wait_complete(grant_expecting("w", 2), 0, &missing));
-  EXPECT_FALSE(r.ports.wait_complete(grant_expecting("w", 5), 1'000'000, &missing));
-  EXPECT_EQ(missing, "test.Blob from w: have 2 of 5 (sample 3 never arrived; later ones did)");
+  r.receive({1, 2, 4, 5});
+  EXPECT_TRUE(r.complete(2));
+  EXPECT_EQ(r.missing(5), "test.Blob from w: have 2 of 5 (sample 3 never arrived; later ones did)");
 }
 
 TEST(Completeness, AMemberFromTheStartMustHaveTheFirstSample) {
   Reader r;
-  for (std::uint64_t s : {5, 6}) r.ports.on_received(kTopic, header("w", s));
-  std::string missing;
-  EXPECT_FALSE(r.ports.wait_complete(grant_expecting("w", 6), 1'000'000, &missing));
-  EXPECT_EQ(missing, "test.Blob from w: have 0 of 6 (the first sample heard was 5)");
+  r.receive({5, 6});
+  EXPECT_EQ(r.missing(6), "test.Blob from w: have 0 of 6 (the first sample heard was 5)");
   // A federate that rejoined late counts from the first sample it heard.
   r.ports.set_late_joiner(true);
-  EXPECT_TRUE(r.ports.wait_complete(grant_expecting("w", 6), 0, &missing));
-  EXPECT_FALSE(r.ports.wait_complete(grant_expecting("w", 7), 1'000'000, &missing));
+  EXPECT_TRUE(r.complete(6));
+  EXPECT_FALSE(r.complete(7));
 }
 
 TEST(Completeness, DuplicatesDoNotCount) {
   Reader r;
-  for (std::uint64_t s : {1, 2, 2, 1, 3}) r.ports.on_received(kTopic, header("w", s));
-  std::string missing;
-  EXPECT_TRUE(r.ports.wait_complete(grant_expecting("w", 3), 0, &missing)) << missing;
-  EXPECT_FALSE(r.ports.wait_complete(grant_expecting("w", 4), 1'000'000, &missing));
-  EXPECT_EQ(missing, "test.Blob from w: have 3 of 4");
+  r.receive({1, 2, 2, 1, 3});
+  EXPECT_TRUE(r.complete(3));
+  EXPECT_EQ(r.missing(4), "test.Blob from w: have 3 of 4");
 }
 
 // The wait returns as soon as the missing sample arrives from another thread.
 TEST(Completeness, WaitEndsWhenTheSampleArrives) {
   Reader r;
-  r.ports.on_received(kTopic, header("w", 1));
-  std::thread late([&] { r.ports.on_received(kTopic, header("w", 2)); });
+  r.receive({1});
+  std::thread late([&] { r.receive({2}); });
   std::string missing;
   EXPECT_TRUE(r.ports.wait_complete(grant_expecting("w", 2), 10'000'000'000, &missing)) << missing;
   late.join();
