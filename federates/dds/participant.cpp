@@ -13,6 +13,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
+#include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -74,6 +76,10 @@ rtps::Locator_t udp_locator(const std::string& address, std::uint32_t port = 0) 
 // d3 11): a participant's metatraffic unicast port and user unicast port, which is also the
 // number of its shared-memory port (/dev/shm/fastrtps_port<N>).
 constexpr int kPortBase = 7400, kDomainGain = 250, kParticipantGain = 2;
+// Participant ids a participant's discovery reaches on a host: its initial peers cover the ids
+// 0 .. kMaxInitialPeersRange-1 (deploy/profiles/*.xml `maxInitialPeersRange` says the same). A
+// participant with a higher id is heard by nobody that does not already know it.
+constexpr int kMaxInitialPeersRange = 40;
 int metatraffic_unicast_port(int domain, int id) {
   return kPortBase + kDomainGain * domain + 10 + kParticipantGain * id;
 }
@@ -99,17 +105,44 @@ bool udp_port_free(int port) {
 // segment mapped, so a restarted federate that reuses the id hears nothing (found with the
 // rejoin test, Federation.KilledFederateUnderContinue…). Ids whose port file does not exist come
 // first, then those with the oldest port files; ids held by a live participant (UDP port taken)
-// are left out.
+// are left out. Only ids the initial peers reach are candidates: port files stay behind after
+// every run, so "absent first" alone moved each run of a domain to higher ids, and after about
+// eight runs of five participants the orchestrator and its federates took ids beyond the range
+// and never discovered each other ("did not match their DDS endpoints within the join
+// timeout"); the oldest port file in range is then the one reused.
+// Shared-memory files some live process has mapped (from /proc/*/maps).
+std::set<std::string> mapped_shm_files() {
+  std::set<std::string> out;
+  std::error_code ec;
+  for (const auto& proc : std::filesystem::directory_iterator("/proc", ec)) {
+    std::ifstream maps(proc.path() / "maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      const auto at = line.find("/dev/shm/");
+      if (at != std::string::npos) out.insert(line.substr(at));
+    }
+  }
+  return out;
+}
+
 std::vector<int> participant_id_candidates(int domain) {
   std::vector<int> fresh;
   std::vector<std::pair<std::filesystem::file_time_type, int>> used;
-  for (int id = 0; id < 120; ++id) {
+  const std::set<std::string> mapped = mapped_shm_files();
+  for (int id = 0; id < kMaxInitialPeersRange; ++id) {
     const int meta = metatraffic_unicast_port(domain, id);
     if (meta > 65535) break;
     if (!udp_port_free(meta)) continue;
     std::error_code ec;
-    const std::filesystem::path file =
-        "/dev/shm/fastrtps_port" + std::to_string(user_unicast_port(domain, id));
+    const std::string port = "fastrtps_port" + std::to_string(user_unicast_port(domain, id));
+    const std::filesystem::path file = "/dev/shm/" + port;
+    // A port file nobody maps is left over from a process killed in an earlier run (a clean
+    // exit removes it); reusing it failed, so it is removed with its mutex and the id is fresh.
+    // One still mapped by a live participant (a dead member of this run) is kept and avoided.
+    if (std::filesystem::exists(file, ec) && !mapped.count(file.string())) {
+      std::filesystem::remove(file, ec);
+      std::filesystem::remove("/dev/shm/sem." + port + "_mutex", ec);
+    }
     const auto mtime = std::filesystem::last_write_time(file, ec);
     if (ec)
       fresh.push_back(id);
@@ -145,7 +178,7 @@ Participant::Participant(const ParticipantOptions& options) {
     if (iface.empty()) iface = "127.0.0.1";
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList = {iface};
-    udp->maxInitialPeersRange = 40;
+    udp->maxInitialPeersRange = kMaxInitialPeersRange;
     qos.transport().user_transports = {udp};
     qos.transport().use_builtin_transports = false;
     auto& builtin = qos.wire_protocol().builtin;
